@@ -256,7 +256,7 @@ TEST(HermiteElement, CircularArcBendingEnergyConvergesToTheClosedForm) {
   }
   for (std::size_t k = 1; k < errors.size(); ++k) {
     const double order = std::log2(errors[k - 1] / errors[k]);
-    EXPECT_GT(order, 1.9) << "refinement " << k;
+    EXPECT_GT(order, 3.9) << "refinement " << k;
   }
   EXPECT_LT(errors.back(), 1e-3);
 }

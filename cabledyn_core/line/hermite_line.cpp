@@ -1,0 +1,190 @@
+#include "cabledyn_core/line/hermite_line.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "cabledyn_core/base/errors.hpp"
+#include "cabledyn_core/load/seabed_contact.hpp"
+
+namespace cabledyn::line {
+namespace {
+
+void validate_section(const std::string& line_name, int index, const HermiteSection& section) {
+  const std::string object = line_name + ", section " + std::to_string(index + 1) + " (" +
+                             section.type.name + ")";
+  require_positive(section.length, object, "length");
+  if (section.segments < 1)
+    throw InputError(object, "NumSegs", "must be at least 1", std::to_string(section.segments));
+  const TensionLineType& type = section.type;
+  require_positive(type.diameter, object, "Diam");
+  require_positive(type.mass_per_length, object, "MassDenInAir");
+  require_positive(type.axial_stiffness, object, "EA");
+  require_positive(section.bending_stiffness, object, "EI");
+  require_finite(type.axial_damping, object, "BA");
+}
+
+void validate_order(const std::string& line_name, const char* option, int order) {
+  if (order < 1 || order > 6)
+    throw InputError(line_name, option, "must be 1 to 6", std::to_string(order));
+}
+
+}  // namespace
+
+HermiteLine::HermiteLine(std::string name, const std::vector<HermiteSection>& sections,
+                         const env::Environment& environment, HermiteQuadrature quadrature)
+    : name_(std::move(name)), environment_(environment) {
+  env::validate(environment_);
+  if (sections.empty()) throw InputError(name_, "sections", "the line has no section");
+  validate_order(name_, "axial_quadrature_order", quadrature.axial);
+  validate_order(name_, "bending_quadrature_order", quadrature.bending);
+  node_arc_length_.push_back(0.0);
+  for (std::size_t s = 0; s < sections.size(); ++s) {
+    const HermiteSection& section = sections[s];
+    validate_section(name_, static_cast<int>(s), section);
+    const TensionLineType& type = section.type;
+    const double element_length = section.length / section.segments;
+    const double area = 0.25 * std::numbers::pi * type.diameter * type.diameter;
+    HermiteElementData data;
+    data.params.unstretched_length = element_length;
+    data.params.axial_stiffness = type.axial_stiffness;
+    data.params.bending_stiffness = section.bending_stiffness;
+    data.params.mass_per_length = type.mass_per_length;
+    data.params.axial_damping = resolve_axial_damping(type.axial_damping, element_length,
+                                                      type.axial_stiffness, type.mass_per_length);
+    data.params.axial_quadrature_order = quadrature.axial;
+    data.params.bending_quadrature_order = quadrature.bending;
+    data.submerged_weight =
+        (type.mass_per_length - environment_.water_density * area) * environment_.gravity;
+    data.diameter = type.diameter;
+    data.section = static_cast<int>(s);
+    for (int k = 0; k < section.segments; ++k) {
+      elements_.push_back(data);
+      total_length_ += element_length;
+      node_arc_length_.push_back(total_length_);
+    }
+  }
+  contact_k_.assign(node_count(), 0.0);
+  if (environment_.has_seabed()) {
+    for (int i = 0; i < node_count(); ++i) {
+      const bool left = i > 0, right = i < element_count();
+      contact_k_[i] = load::nodal_contact_stiffness(
+          environment_.seabed_stiffness, left ? elements_[i - 1].diameter : 0.0,
+          left ? elements_[i - 1].params.unstretched_length : 0.0,
+          right ? elements_[i].diameter : 0.0,
+          right ? elements_[i].params.unstretched_length : 0.0);
+    }
+  }
+}
+
+Eigen::VectorXd HermiteLine::straight_state(const Eigen::Vector3d& r_a,
+                                            const Eigen::Vector3d& direction) const {
+  const Eigen::Vector3d t = direction.normalized();
+  Eigen::VectorXd q(dof_count());
+  for (int i = 0; i < node_count(); ++i) {
+    q.segment<3>(6 * i) = r_a + node_arc_length_[i] * t;
+    q.segment<3>(6 * i + 3) = t;
+  }
+  return q;
+}
+
+int HermiteLine::bandwidth(std::span<const int> dof_map) const {
+  int width = 0;
+  for (int e = 0; e < element_count(); ++e)
+    for (int r = 0; r < 12; ++r) {
+      const int i = dof_map[6 * e + r];
+      if (i < 0) continue;
+      for (int c = 0; c < 12; ++c) {
+        const int j = dof_map[6 * e + c];
+        if (j >= 0) width = std::max(width, std::abs(i - j));
+      }
+    }
+  return width;
+}
+
+std::vector<int> HermiteLine::dof_map_without(std::span<const int> prescribed) const {
+  std::vector<int> map(dof_count(), 0);
+  for (int dof : prescribed) {
+    if (dof < 0 || dof >= dof_count())
+      throw InputError(name_, "prescribed DOF", "is out of range", std::to_string(dof));
+    map[dof] = -1;
+  }
+  int next = 0;
+  for (int& entry : map)
+    if (entry == 0) entry = next++;
+  return map;
+}
+
+void HermiteLine::evaluate_static(const Eigen::VectorXd& q, const HermiteStaticOptions& options,
+                                  Eigen::Ref<Eigen::VectorXd> residual, math::BandMatrix* tangent,
+                                  std::span<const int> dof_map) const {
+  residual.setZero();
+  if (tangent) tangent->zero();
+  const Vec12 no_velocity = Vec12::Zero();
+  std::array<int, 12> dofs{};
+  for (int e = 0; e < element_count(); ++e) {
+    const HermiteElementData& element = elements_[e];
+    const Vec12 qe = element_dofs(q, e);
+    const HermiteElementForces forces = evaluate_hermite_element(element.params, qe, no_velocity);
+    const Eigen::Vector3d weight(0.0, 0.0, -options.load_factor * element.submerged_weight);
+    residual.segment<12>(6 * e) +=
+        forces.internal_force - hermite_uniform_load(element.params.unstretched_length, weight);
+    if (tangent) {
+      for (int k = 0; k < 12; ++k) dofs[k] = dof_map[6 * e + k];
+      tangent->add_block(forces.stiffness, dofs);
+    }
+  }
+  if (environment_.has_seabed()) {
+    std::array<int, 3> node_dofs{};
+    for (int i = 0; i < node_count(); ++i) {
+      const Eigen::Vector3d x = q.segment<3>(6 * i);
+      const load::SurfaceContact contact = load::evaluate_surface_contact(
+          options.load_factor * contact_k_[i], 0.0, environment_.floor_at(x.x(), x.y()), x,
+          Eigen::Vector3d::Zero());
+      if (!contact.active) continue;
+      residual.segment<3>(6 * i) -= contact.force;
+      if (tangent) {
+        for (int k = 0; k < 3; ++k) node_dofs[k] = dof_map[6 * i + k];
+        tangent->add_block(-contact.d_force_dq, node_dofs);
+      }
+    }
+  }
+  if (options.nodal_loads) residual -= *options.nodal_loads;
+}
+
+double HermiteLine::static_energy(const Eigen::VectorXd& q, const HermiteStaticOptions& options) const {
+  double energy = 0.0;
+  for (int e = 0; e < element_count(); ++e) {
+    const HermiteElementData& element = elements_[e];
+    const Vec12 qe = element_dofs(q, e);
+    const Eigen::Vector3d weight(0.0, 0.0, -options.load_factor * element.submerged_weight);
+    energy += hermite_element_energy(element.params, qe) -
+              hermite_uniform_load(element.params.unstretched_length, weight).dot(qe);
+  }
+  if (environment_.has_seabed())
+    for (int i = 0; i < node_count(); ++i) {
+      const Eigen::Vector3d x = q.segment<3>(6 * i);
+      energy += load::surface_contact_energy(options.load_factor * contact_k_[i],
+                                             environment_.floor_at(x.x(), x.y()), x);
+    }
+  if (options.nodal_loads) energy -= options.nodal_loads->dot(q);
+  return energy;
+}
+
+void HermiteLine::assemble_mass(math::BandMatrix& mass, std::span<const int> dof_map) const {
+  mass.zero();
+  std::array<int, 12> dofs{};
+  for (int e = 0; e < element_count(); ++e) {
+    for (int k = 0; k < 12; ++k) dofs[k] = dof_map[6 * e + k];
+    mass.add_block(hermite_element_mass(elements_[e].params), dofs);
+  }
+}
+
+std::vector<double> HermiteLine::peak_curvature(const Eigen::VectorXd& q) const {
+  std::vector<double> peaks(element_count());
+  for (int e = 0; e < element_count(); ++e)
+    peaks[e] = hermite_peak_curvature(element_dofs(q, e), elements_[e].params.unstretched_length).value;
+  return peaks;
+}
+
+}  // namespace cabledyn::line

@@ -1,0 +1,113 @@
+// One bending cable (EI > 0): sections meshed into cubic-Hermite elements with 6 DOFs per node
+// [r, m], and the evaluation of its static residual, tangent, energy and mass at a state.
+// spec: "The cubic-Hermite bending element", "Linear elasticity", "Seabed contact" (on the
+// nodal position DOFs only), the consistent self-weight of "Static equilibrium / Hermite path",
+// "Linear algebra" (kl = ku = 11).
+//
+// Nodes are numbered from End A (node 0) to End B; DOF 6 i + k is coordinate k of r_i and
+// DOF 6 i + 3 + k coordinate k of m_i, so element e owns the contiguous DOFs 6e .. 6e + 11.
+// Which DOFs are prescribed (positions of held ends, the constrained tangent coordinates of a
+// Rigid end) is the caller's choice, expressed by the DOF map it passes.
+#pragma once
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "cabledyn_core/env/environment.hpp"
+#include "cabledyn_core/line/hermite_element.hpp"
+#include "cabledyn_core/line/tension_line.hpp"
+#include "cabledyn_core/math/band_matrix.hpp"
+
+namespace cabledyn::line {
+
+/// A section of a bending cable: a line type with its bending stiffness, meshed into equal
+/// elements.
+struct HermiteSection {
+  TensionLineType type;
+  double bending_stiffness{0.0};  ///< EI, N m^2 (> 0 selects the Hermite path)
+  double length{0.0};             ///< unstretched, m
+  int segments{1};                ///< NumSegs
+};
+
+struct HermiteQuadrature {
+  int axial{4};    ///< axial_quadrature_order, 1..6
+  int bending{4};  ///< bending_quadrature_order, 1..6
+};
+
+/// What one element of the mesh carries.
+struct HermiteElementData {
+  HermiteElementParams params;
+  double submerged_weight{0.0};  ///< w = (rho_A - rho A) g, N per unstretched m (+ down)
+  double diameter{0.0};          ///< m
+  int section{0};
+};
+
+/// Options of a static evaluation.
+struct HermiteStaticOptions {
+  /// Scales the distributed weight and buoyancy and the seabed stiffness (load continuation).
+  double load_factor{1.0};
+  /// Prescribed nodal loads (6 n: force on r, generalised force on m), added to f_ext
+  /// unscaled; null for none.
+  const Eigen::VectorXd* nodal_loads{nullptr};
+};
+
+class HermiteLine {
+ public:
+  /// Meshes the sections. Throws InputError naming the line, the section and the value if a
+  /// length, segment count, stiffness or quadrature order is out of range.
+  HermiteLine(std::string name, const std::vector<HermiteSection>& sections,
+              const env::Environment& environment, HermiteQuadrature quadrature = {});
+
+  const std::string& name() const noexcept { return name_; }
+  int node_count() const noexcept { return static_cast<int>(elements_.size()) + 1; }
+  int element_count() const noexcept { return static_cast<int>(elements_.size()); }
+  int dof_count() const noexcept { return 6 * node_count(); }
+  const std::vector<HermiteElementData>& elements() const noexcept { return elements_; }
+  const env::Environment& environment() const noexcept { return environment_; }
+  double unstretched_length() const noexcept { return total_length_; }
+  /// Unstretched arc length of each node from End A.
+  const std::vector<double>& node_arc_length() const noexcept { return node_arc_length_; }
+
+  /// The 12 DOFs of element e gathered from a line vector.
+  Vec12 element_dofs(const Eigen::VectorXd& x, int e) const { return x.segment<12>(6 * e); }
+
+  /// The straight, unstretched state from r_a toward r_b (tangents along the chord, |m| = 1,
+  /// node spacing the unstretched lengths): the start of a beam problem.
+  Eigen::VectorXd straight_state(const Eigen::Vector3d& r_a, const Eigen::Vector3d& direction) const;
+
+  /// Half-bandwidth of the operator for a DOF map (11 when numbered node by node).
+  int bandwidth(std::span<const int> dof_map) const;
+  /// DOF map numbering every DOF not listed in `prescribed` node by node (-1 for those).
+  std::vector<int> dof_map_without(std::span<const int> prescribed) const;
+
+  /// Static residual R = f_int(q) - f_ext(q) of every DOF (6 n), the external loads being the
+  /// consistent submerged self-weight, the seabed contact on the nodal positions and the
+  /// prescribed nodal loads; optionally the tangent K = dR/dq assembled into tangent through
+  /// dof_map (entries -1 skipped; tangent is zeroed first).
+  void evaluate_static(const Eigen::VectorXd& q, const HermiteStaticOptions& options,
+                       Eigen::Ref<Eigen::VectorXd> residual, math::BandMatrix* tangent,
+                       std::span<const int> dof_map) const;
+
+  /// Potential energy of the static problem: strain energy plus the seabed penalty potential
+  /// minus the work of the constant loads, scaled as evaluate_static() scales them.
+  double static_energy(const Eigen::VectorXd& q, const HermiteStaticOptions& options) const;
+
+  /// Structural consistent mass through dof_map.
+  void assemble_mass(math::BandMatrix& mass, std::span<const int> dof_map) const;
+
+  /// Peak curvature (1/m) of each element by the spec's search.
+  std::vector<double> peak_curvature(const Eigen::VectorXd& q) const;
+
+ private:
+  std::string name_;
+  env::Environment environment_;
+  std::vector<HermiteElementData> elements_;
+  std::vector<double> node_arc_length_;
+  std::vector<double> contact_k_;
+  double total_length_{0.0};
+};
+
+}  // namespace cabledyn::line

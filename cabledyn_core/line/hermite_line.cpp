@@ -6,9 +6,17 @@
 
 #include "cabledyn_core/base/errors.hpp"
 #include "cabledyn_core/load/seabed_contact.hpp"
+#include "cabledyn_core/math/gauss_legendre.hpp"
 
 namespace cabledyn::line {
 namespace {
+
+// The element's parameters with EI scaled by the continuation factor.
+HermiteElementParams scaled(const HermiteElementParams& params, double bending_factor) {
+  HermiteElementParams out = params;
+  out.bending_stiffness *= bending_factor;
+  return out;
+}
 
 void validate_section(const std::string& line_name, int index, const HermiteSection& section) {
   const std::string object = line_name + ", section " + std::to_string(index + 1) + " (" +
@@ -125,7 +133,8 @@ void HermiteLine::evaluate_static(const Eigen::VectorXd& q, const HermiteStaticO
   for (int e = 0; e < element_count(); ++e) {
     const HermiteElementData& element = elements_[e];
     const Vec12 qe = element_dofs(q, e);
-    const HermiteElementForces forces = evaluate_hermite_element(element.params, qe, no_velocity);
+    const HermiteElementForces forces =
+        evaluate_hermite_element(scaled(element.params, options.bending_factor), qe, no_velocity);
     const Eigen::Vector3d weight(0.0, 0.0, -options.load_factor * element.submerged_weight);
     residual.segment<12>(6 * e) +=
         forces.internal_force - hermite_uniform_load(element.params.unstretched_length, weight);
@@ -158,7 +167,7 @@ double HermiteLine::static_energy(const Eigen::VectorXd& q, const HermiteStaticO
     const HermiteElementData& element = elements_[e];
     const Vec12 qe = element_dofs(q, e);
     const Eigen::Vector3d weight(0.0, 0.0, -options.load_factor * element.submerged_weight);
-    energy += hermite_element_energy(element.params, qe) -
+    energy += hermite_element_energy(scaled(element.params, options.bending_factor), qe) -
               hermite_uniform_load(element.params.unstretched_length, weight).dot(qe);
   }
   if (environment_.has_seabed())
@@ -185,6 +194,32 @@ std::vector<double> HermiteLine::peak_curvature(const Eigen::VectorXd& q) const 
   for (int e = 0; e < element_count(); ++e)
     peaks[e] = hermite_peak_curvature(element_dofs(q, e), elements_[e].params.unstretched_length).value;
   return peaks;
+}
+
+std::vector<double> HermiteLine::node_curvature(const Eigen::VectorXd& q) const {
+  std::vector<double> curvature(node_count(), 0.0);
+  for (int e = 0; e < element_count(); ++e) {
+    const Vec12 qe = element_dofs(q, e);
+    const double L0 = elements_[e].params.unstretched_length;
+    const double start = std::sqrt(hermite_point(qe, 0.0, L0).curvature_squared());
+    const double end = std::sqrt(hermite_point(qe, 1.0, L0).curvature_squared());
+    curvature[e] = std::max(curvature[e], start);
+    curvature[e + 1] = std::max(curvature[e + 1], end);
+  }
+  return curvature;
+}
+
+std::vector<double> HermiteLine::element_mean_axial_force(const Eigen::VectorXd& q) const {
+  const math::GaussRule rule = math::gauss_legendre_unit(3);
+  std::vector<double> force(element_count(), 0.0);
+  for (int e = 0; e < element_count(); ++e) {
+    const Vec12 qe = element_dofs(q, e);
+    const HermiteElementParams& params = elements_[e].params;
+    for (std::size_t g = 0; g < rule.size(); ++g)
+      force[e] += rule.weights[g] * params.axial_stiffness *
+                  hermite_point(qe, rule.nodes[g], params.unstretched_length).strain();
+  }
+  return force;
 }
 
 }  // namespace cabledyn::line

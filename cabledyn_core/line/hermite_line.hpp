@@ -49,6 +49,8 @@ struct HermiteElementData {
 struct HermiteStaticOptions {
   /// Scales the distributed weight and buoyancy and the seabed stiffness (load continuation).
   double load_factor{1.0};
+  /// Scales every element's EI: the continuation parameter lambda of the static solve.
+  double bending_factor{1.0};
   /// Prescribed nodal loads (6 n: force on r, generalised force on m), added to f_ext
   /// unscaled; null for none.
   const Eigen::VectorXd* nodal_loads{nullptr};
@@ -100,6 +102,12 @@ class HermiteLine {
 
   /// Peak curvature (1/m) of each element by the spec's search.
   std::vector<double> peak_curvature(const Eigen::VectorXd& q) const;
+  /// Curvature at each node (1/m): the larger of the one-sided values of its two elements
+  /// (the Hermite centreline is C^1, its curvature may jump at a node).
+  std::vector<double> node_curvature(const Eigen::VectorXd& q) const;
+  /// Element-mean axial force of each element (N): the three-point Gauss mean of the signed
+  /// resultant EA (|r'| - 1), the force that enters equilibrium (spec "Linear elasticity").
+  std::vector<double> element_mean_axial_force(const Eigen::VectorXd& q) const;
 
  private:
   std::string name_;

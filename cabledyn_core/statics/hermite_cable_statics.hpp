@@ -1,0 +1,66 @@
+// Static equilibrium of a bending cable held at both ends ("continuation cable_statics"):
+// spec "Static equilibrium / Hermite path", steps 1 to 4.
+//   1. the exact EI = 0 seed from the multi-segment extensible catenary (signed weight, so
+//      buoyant sections are included) through the endpoints, on the seabed or in mid-water,
+//      solved in the chord's vertical plane;
+//   2. continuation in lambda EI from a fraction whose bending length is below a quarter of the
+//      shortest element up to 1, each stage an energy minimisation (statics/hermite_minimiser);
+//   3. the polish on the deck mesh at the static tolerance, a residual floor accepted at 1e-6
+//      (1e-5 on the seabed) and reported;
+//   4. the physical-branch audit: stable (positive definite tangent), unfolded
+//      (L0 kappa <= 0.7), clear of self-contact; element-mean compression reported.
+// Built so far: pinned ends (no END CONNECTIONS), still water, no mesh refinement, no
+// fallbacks (docs/theory_hermite_cable.md lists what remains).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "cabledyn_core/base/message_sink.hpp"
+#include "cabledyn_core/line/hermite_line.hpp"
+
+namespace cabledyn::statics {
+
+struct HermiteCableStaticsSettings {
+  /// The dynamic relative tolerance; the static one is min(1e-6, this).
+  double dynamic_tolerance{1e-8};
+  /// Growth of lambda from one continuation stage to the next.
+  double continuation_growth{10.0};
+  int max_stage_iterations{400};
+};
+
+struct HermiteCableStatics {
+  Eigen::VectorXd q;                 ///< the equilibrium, 6 n
+  Eigen::Vector3d end_a_force;       ///< force the line exerts on its End A support, N
+  Eigen::Vector3d end_b_force;       ///< force the line exerts on its End B support, N
+  std::vector<double> node_curvature;    ///< 1/m, larger one-sided value per node
+  std::vector<double> element_mean_axial_force;  ///< N
+  int stages{0};                     ///< continuation stages including the polish
+  int iterations{0};                 ///< minimiser iterations summed over the stages
+  double residual_norm{0.0};         ///< dimensionless per-DOF norm of the polish
+  double accepted_tolerance{0.0};    ///< the tolerance the polish met
+  double largest_fold{0.0};          ///< max L0 kappa over the elements
+  double most_compressive_mean{0.0}; ///< min of the three-element mean axial force, N
+  int grounded_nodes{0};             ///< nodes in contact with the seabed
+  std::string seed;                  ///< the catenary regime of the seed
+};
+
+/// Solves the static equilibrium with both ends pinned at r_a (End A) and r_b (End B).
+/// Throws ConvergenceError naming the line, the stage (lambda) and the residual when a stage
+/// or the polish does not converge; AdmissibilityError naming the line when the audit rejects
+/// the state (unstable, folded, self-contact); whatever the catenary seed throws (a span the
+/// line cannot hang across) passes through with the line's name.
+HermiteCableStatics solve_hermite_cable_statics(const line::HermiteLine& line,
+                                                const Eigen::Vector3d& r_a,
+                                                const Eigen::Vector3d& r_b,
+                                                const HermiteCableStaticsSettings& settings = {},
+                                                MessageSink* messages = nullptr);
+
+/// Step 1 alone: the Hermite state of the catenary through r_a and r_b (positions at the node
+/// arc lengths, tangents m = (1 + T/EA) t along the profile). seed_regime gets its name.
+Eigen::VectorXd hermite_catenary_seed(const line::HermiteLine& line, const Eigen::Vector3d& r_a,
+                                      const Eigen::Vector3d& r_b, std::string* seed_regime = nullptr);
+
+}  // namespace cabledyn::statics

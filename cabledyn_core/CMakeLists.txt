@@ -1,6 +1,6 @@
 # The solver library. One folder per concern (docs/architecture.md); sources are picked up
 # per folder so that adding a file to a folder needs no edit here.
-set(CABLEDYN_CORE_FOLDERS base math deck env load line dynamics statics model io)
+set(CABLEDYN_CORE_FOLDERS base math deck env load object line dynamics statics model io)
 
 set(core_sources)
 foreach(folder IN LISTS CABLEDYN_CORE_FOLDERS)

@@ -42,10 +42,16 @@ std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck) {
   if (!deck.end_connections.empty())
     out.push_back(unsupported(first_line(deck.end_connections), "END CONNECTIONS", kLaterBending));
   if (!deck.syrope_ic.empty()) out.push_back(unsupported(first_line(deck.syrope_ic), "SYROPE IC", "constitutive-laws issue"));
+  bool has_free_points = false;
   for (const deck::Point& point : deck.points) {
-    if (point.kind != deck::PointKind::kFixed && point.kind != deck::PointKind::kCoupled)
+    const bool free = point.kind == deck::PointKind::kFree || point.kind == deck::PointKind::kConnect;
+    has_free_points = has_free_points || free;
+    if (point.kind != deck::PointKind::kFixed && point.kind != deck::PointKind::kCoupled && !free)
       out.push_back(unsupported(point.line, "POINTS type \"" + point.type_as_written + "\"", kLaterPoints));
   }
+  if (has_free_points && deck.options.body_scheme.value == deck::BodyScheme::kStaggered)
+    out.push_back(unsupported(deck.options.body_scheme.line, "bodyScheme staggered with Free/Connect points",
+                              kLaterPoints));
   for (const deck::LineType& type : deck.line_types) {
     if (type.ei != 0.0) out.push_back(unsupported(type.line, "a finite-EI line type (" + type.name + ")", kLaterBending));
     if (!std::holds_alternative<deck::LinearStiffness>(type.ea))
@@ -108,10 +114,19 @@ ModelSpec deck_to_spec(const deck::Deck& deck, std::vector<MotionSample> motion)
                                                  {current.z[1], vec(current.level_velocity[1])}});
   }
 
-  for (const deck::Point& point : deck.points)
-    spec.points.push_back({point.id,
-                           point.kind == deck::PointKind::kFixed ? PointKind::kFixed : PointKind::kCoupled,
-                           vec(point.position), point.line});
+  for (const deck::Point& point : deck.points) {
+    PointSpec out;
+    out.id = point.id;
+    out.kind = point.kind == deck::PointKind::kFixed ? PointKind::kFixed : PointKind::kCoupled;
+    if (point.kind == deck::PointKind::kFree || point.kind == deck::PointKind::kConnect) {
+      out.kind = PointKind::kFree;
+      out.params = {point.mass, point.volume, point.cda, point.ca};
+    }
+    out.position = vec(point.position);
+    out.deck_line = point.line;
+    spec.points.push_back(out);
+  }
+  spec.points_at_deck_position = o.body_ic.value == deck::BodyInitialCondition::kDeck;
 
   for (const deck::Line& row : deck.lines) {
     LineSpec line;

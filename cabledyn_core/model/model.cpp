@@ -4,17 +4,9 @@
 #include <cmath>
 
 #include "cabledyn_core/base/errors.hpp"
+#include "cabledyn_core/model/model_runtime.hpp"
 
 namespace cabledyn::model {
-
-struct Model::LineRuntime {
-  LineSpec spec;
-  int point_a{-1}, point_b{-1};  // indices into spec_.points
-  std::unique_ptr<line::TensionLine> line;
-  std::unique_ptr<dynamics::TensionLineStepper> stepper;
-  dynamics::TensionLineState committed;
-  dynamics::TensionLineState trial;
-};
 
 namespace {
 
@@ -29,7 +21,7 @@ Model::Model(ModelSpec spec, MessageSink* messages)
 
   for (const PointSpec& point : spec_.points) {
     for (int k = 0; k < 3; ++k) require_finite(point.position[k], "point " + std::to_string(point.id), "position");
-    const bool driven = point.kind != PointKind::kFixed;
+    const bool driven = point.kind == PointKind::kCoupled || point.kind == PointKind::kVessel;
     if (!motion_.empty() && driven && !motion_.has_point(point.id))
       throw InputError("motionFile", "", "must provide every Coupled/Vessel point at every dtM time (point " +
                                              std::to_string(point.id) + " has no rows)");
@@ -41,7 +33,7 @@ Model::Model(ModelSpec spec, MessageSink* messages)
   }
   for (const MotionSample& sample : spec_.motion) {
     const int index = point_index(sample.point);
-    if (index < 0 || spec_.points[index].kind == PointKind::kFixed)
+    if (index < 0 || (spec_.points[index].kind != PointKind::kCoupled && spec_.points[index].kind != PointKind::kVessel))
       throw InputError("motionFile", "", "references point id " + std::to_string(sample.point) +
                                              ", which is not Coupled/Vessel");
   }
@@ -68,6 +60,35 @@ Model::Model(ModelSpec spec, MessageSink* messages)
     }
     lines_.push_back(std::move(runtime));
   }
+
+  // Free and Connect points, and the lines that meet at them (the line system).
+  free_of_point_.assign(spec_.points.size(), -1);
+  for (std::size_t k = 0; k < spec_.points.size(); ++k) {
+    const PointSpec& point = spec_.points[k];
+    if (point.kind != PointKind::kFree) continue;
+    FreePoint free;
+    free.point = static_cast<int>(k);
+    free.name = "point " + std::to_string(point.id);
+    free.params = point.params;
+    object::validate(free.params, free.name);
+    free.committed.position = point.position;
+    free_of_point_[k] = static_cast<int>(free_points_.size());
+    free_points_.push_back(free);
+  }
+  for (std::size_t l = 0; l < lines_.size(); ++l) {
+    const LineRuntime& runtime = *lines_[l];
+    const int free_a = free_of_point_[runtime.point_a], free_b = free_of_point_[runtime.point_b];
+    if (free_a >= 0) free_points_[free_a].attachments.push_back({static_cast<int>(l), false});
+    if (free_b >= 0) free_points_[free_b].attachments.push_back({static_cast<int>(l), true});
+    if (free_a >= 0 || free_b >= 0) system_lines_.push_back(static_cast<int>(l));
+    if (runtime.point_a == runtime.point_b)
+      throw InputError(line_name(runtime.spec.id), "ends", "must be two different points",
+                       std::to_string(runtime.spec.end_a_point));
+  }
+  for (const FreePoint& free : free_points_)
+    if (free.attachments.empty())
+      throw InputError(free.name, "attachments", "a Free/Connect point must have at least one line attached");
+
   for (const auto& runtime : lines_) {
     LineResult result;
     result.id = runtime->spec.id;
@@ -95,6 +116,7 @@ int Model::point_index(int id) const {
 
 dynamics::EndMotion Model::point_motion(int index, double t) const {
   const PointSpec& point = spec_.points[index];
+  if (free_of_point_[index] >= 0) return free_points_[free_of_point_[index]].committed;
   if (point.kind != PointKind::kFixed && !motion_.empty()) return motion_.at(point.id, t);
   return {point.position, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
 }
@@ -109,7 +131,10 @@ void Model::solve_statics() {
     LineRuntime& runtime = *lines_[k];
     const dynamics::EndMotions ends = end_motions(runtime, 0.0);
     const std::string name = line_name(runtime.spec.id);
-    if (ends.a.position.z() < ends.b.position.z())
+    // A line to a free point is solved with the point held at its deck position first (spec:
+    // non-line objects are held while each line is solved); its ends may be in any order.
+    const bool to_free_point = free_of_point_[runtime.point_a] >= 0 || free_of_point_[runtime.point_b] >= 0;
+    if (!to_free_point && ends.a.position.z() < ends.b.position.z())
       throw InputError(name, "End A", "fairlead (NodeA) must not be below End B anchor (NodeB)",
                        format_value(ends.a.position.z()));
     const statics::StaticResult result = statics::solve_tension_line_statics(
@@ -129,12 +154,14 @@ void Model::solve_statics() {
       messages_->info(name + ": static equilibrium from the " + result.seed + " seed (" + result.stage +
                       ", " + std::to_string(result.iterations) + " iterations)");
   }
+  if (!free_points_.empty() && !spec_.points_at_deck_position) solve_free_point_statics();
   refresh_results();
 }
 
 void Model::start_dynamics() {
   for (auto& runtime : lines_)
     runtime->stepper->initialize(runtime->committed, end_motions(*runtime, time_), time_);
+  if (!free_points_.empty()) start_free_point_dynamics();
   refresh_results();
 }
 
@@ -142,7 +169,9 @@ void Model::advance(double dt) {
   require_positive(dt, spec_.name, "time step");
   const double t = time_;
   last_iterations_ = 0;
-  for (auto& runtime : lines_) {
+  for (std::size_t l = 0; l < lines_.size(); ++l) {
+    auto& runtime = lines_[l];
+    if (std::find(system_lines_.begin(), system_lines_.end(), static_cast<int>(l)) != system_lines_.end()) continue;
     dynamics::assign_state(runtime->committed, runtime->trial);
     const dynamics::AdvanceReport report = runtime->stepper->advance(
         runtime->trial, t, dt, end_motions(*runtime, t), end_motions(*runtime, t + dt));
@@ -150,7 +179,11 @@ void Model::advance(double dt) {
     // Nothing commits unless every line converged: the committed states are untouched here.
     dynamics::require_converged(report, line_name(runtime->spec.id), t, dt);
   }
-  for (auto& runtime : lines_) std::swap(runtime->committed, runtime->trial);
+  // The line system commits its own lines and points, or throws before anything commits.
+  if (!free_points_.empty()) advance_line_system(t, dt);
+  for (std::size_t l = 0; l < lines_.size(); ++l)
+    if (std::find(system_lines_.begin(), system_lines_.end(), static_cast<int>(l)) == system_lines_.end())
+      std::swap(lines_[l]->committed, lines_[l]->trial);
   time_ = t + dt;
   refresh_results();
 }
@@ -178,6 +211,9 @@ dynamics::RecoveryStats Model::recovery_stats() const {
     total.unconverged_intervals += stats.unconverged_intervals;
     total.deepest_halving = std::max(total.deepest_halving, stats.deepest_halving);
   }
+  total.steps = std::max(total.steps, junction_stats_.steps);
+  total.subdivided_intervals += junction_stats_.subdivided_intervals;
+  total.deepest_halving = std::max(total.deepest_halving, junction_stats_.deepest_halving);
   return total;
 }
 

@@ -1,8 +1,12 @@
-// A model of independent EI = 0 lines held between Fixed, Coupled and Vessel points: built from a
-// ModelSpec, solved to its static equilibrium, then advanced in time with the coupled points on
-// their prescribed motion. Every step is atomic: the whole model commits or nothing does.
+// A model of EI = 0 lines held between Fixed, Coupled and Vessel points and joined at Free and
+// Connect points (line systems, docs/points.md): built from a ModelSpec, solved to its static
+// equilibrium (the free points at their force balance), then advanced in time with the coupled
+// points on their prescribed motion and the free points as junctions of the monolithic scheme.
+// Every step is atomic: the whole model commits or nothing does.
 // spec: "Static equilibrium" (the same initialiser for statics and the dynamic initial
-// condition), "Time integration", "Tension and coupled loads".
+// condition), "Time integration", "Attached objects and line ends", "Rigid-body initial
+// condition", "Rigid-body time integration", "Tension and coupled loads".
+// The line-system parts live in model/line_system_statics.cpp and line_system_dynamics.cpp.
 #pragma once
 
 #include <memory>
@@ -35,8 +39,25 @@ struct LineResult {
 struct PointResult {
   int id{0};
   PointKind kind{PointKind::kFixed};
-  dynamics::EndMotion motion;                            ///< at the current time
+  dynamics::EndMotion motion;                            ///< at the current time (free: its state)
   Eigen::Vector3d force{Eigen::Vector3d::Zero()};        ///< resultant of attached line-end forces, N
+};
+
+/// How the free points' static force balance was found (empty solver: no free points).
+struct PointStaticsReport {
+  std::string solver;
+  int iterations{0};
+  double residual_norm{0.0}, force_scale{0.0};
+  bool difference_jacobian{false};
+};
+
+/// What the junction scheme did over a run.
+struct JunctionStats {
+  long steps{0};
+  long iterations{0};
+  long stiffness_refreshes{0};
+  long subdivided_intervals{0};
+  int deepest_halving{0};
 };
 
 class Model {
@@ -69,14 +90,27 @@ class Model {
   int point_index(int id) const;
   /// Recovery statistics summed over the lines (the run summary).
   dynamics::RecoveryStats recovery_stats() const;
-  /// Newton iterations of the last step, summed over the lines.
+  /// Newton iterations of the last step, summed over the lines (and the junction iterations).
   int last_step_iterations() const noexcept { return last_iterations_; }
+  const PointStaticsReport& point_statics_report() const noexcept { return point_statics_; }
+  const JunctionStats& junction_stats() const noexcept { return junction_stats_; }
 
  private:
   struct LineRuntime;
+  struct FreePoint;
+  struct SystemState;
   dynamics::EndMotions end_motions(const LineRuntime& line, double t) const;
   dynamics::EndMotion point_motion(int point_index, double t) const;
   void refresh_results();
+  // model/line_system_statics.cpp
+  void solve_free_point_statics();
+  // model/line_system_dynamics.cpp
+  void start_free_point_dynamics();
+  void advance_line_system(double t, double dt);
+  bool system_attempt(const SystemState& start, double t, double dt, SystemState& result, double& worst_ratio,
+                      int& worst_point);
+  bool system_interval(const SystemState& start, double t, double dt, int depth, SystemState& result,
+                       double& worst_ratio, int& worst_point);
 
   ModelSpec spec_;
   MessageSink* messages_;
@@ -84,6 +118,13 @@ class Model {
   std::vector<std::unique_ptr<LineRuntime>> lines_;
   std::vector<LineResult> line_results_;
   std::vector<PointResult> point_results_;
+  std::vector<FreePoint> free_points_;
+  std::vector<int> free_of_point_;   // point index -> free point index, or -1
+  std::vector<int> system_lines_;    // lines with an end on a free point
+  PointStaticsReport point_statics_;
+  JunctionStats junction_stats_;
+  int steps_since_refresh_{0};
+  int last_junction_iterations_{0};
   double time_{0.0};
   int last_iterations_{0};
 };

@@ -14,6 +14,8 @@
 #include "cabledyn_core/env/current.hpp"
 #include "cabledyn_core/env/environment.hpp"
 #include "cabledyn_core/line/tension_line.hpp"
+#include "cabledyn_core/object/point.hpp"
+#include "cabledyn_core/statics/point_equilibrium.hpp"
 
 namespace cabledyn::model {
 
@@ -21,13 +23,15 @@ enum class PointKind {
   kFixed,    ///< an anchor, held
   kCoupled,  ///< a fairlead driven by the host or a motion file (held in statics)
   kVessel,   ///< as Coupled (standalone: a prescribed vessel point)
+  kFree,     ///< a Free or Connect point: three translational DOFs (docs/points.md)
 };
 
 struct PointSpec {
   int id{0};
   PointKind kind{PointKind::kFixed};
-  Eigen::Vector3d position{Eigen::Vector3d::Zero()};  ///< m, global
+  Eigen::Vector3d position{Eigen::Vector3d::Zero()};  ///< m, global (kFree: the initial guess)
   int deck_line{0};                                  ///< 0 when not from a deck
+  object::PointParams params{};                      ///< kFree only: mass, volume, CdA, Ca
 };
 
 struct LineSpec {
@@ -65,6 +69,11 @@ struct ModelSpec {
   double rho_inf{0.4};
   dynamics::NewtonSettings newton;
   ClockSpec clock;
+  /// The static force balance of the free points (docs/points.md).
+  statics::PointEquilibriumSettings point_statics;
+  /// bodyIC deck: the free points start at their deck position, at rest, instead of at their
+  /// static force balance (the lines are still solved with the points held there).
+  bool points_at_deck_position{false};
   /// motionFile rows (every Coupled/Vessel point at every grid time), sorted or not.
   std::vector<MotionSample> motion;
 };

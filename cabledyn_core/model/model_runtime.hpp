@@ -1,0 +1,49 @@
+// The model's private runtime structs, shared by model.cpp and the line-system files. Not part
+// of the public API: include only from model/*.cpp.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cabledyn_core/model/model.hpp"
+#include "cabledyn_core/object/point.hpp"
+#include "cabledyn_core/statics/point_line_resolve.hpp"
+
+namespace cabledyn::model {
+
+struct Model::LineRuntime {
+  LineSpec spec;
+  int point_a{-1}, point_b{-1};  // indices into spec_.points
+  std::unique_ptr<line::TensionLine> line;
+  std::unique_ptr<dynamics::TensionLineStepper> stepper;
+  dynamics::TensionLineState committed;
+  dynamics::TensionLineState trial;
+  /// The junction scheme's cached condensed dynamic end stiffness K_e (6 x 6) and the dt it
+  /// was formed at (its mass and damping weights depend on dt).
+  statics::Matrix6 end_stiffness{statics::Matrix6::Zero()};
+  double end_stiffness_dt{0.0};
+};
+
+/// A Free or Connect point: its parameters and its committed state (position, velocity,
+/// acceleration), and the line ends attached to it.
+struct Model::FreePoint {
+  int point{-1};  // index into spec_.points
+  std::string name;
+  object::PointParams params;
+  dynamics::EndMotion committed;
+  struct Attachment {
+    int line{-1};      // index into lines_
+    bool end_b{false};  // which end of that line
+  };
+  std::vector<Attachment> attachments;
+};
+
+/// The state the junction scheme advances: every free point and every system line.
+struct Model::SystemState {
+  std::vector<dynamics::EndMotion> points;       // per free point
+  std::vector<dynamics::TensionLineState> lines;  // per system line (system_lines_ order)
+};
+
+}  // namespace cabledyn::model

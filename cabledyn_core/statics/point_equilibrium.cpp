@@ -1,0 +1,165 @@
+#include "cabledyn_core/statics/point_equilibrium.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Dense>
+
+#include "cabledyn_core/base/errors.hpp"
+
+namespace cabledyn::statics {
+namespace {
+
+constexpr double kGrowth = 2.0;
+
+int largest_entry(const Eigen::VectorXd& r) {
+  int k = 0;
+  r.cwiseAbs().maxCoeff(&k);
+  return k;
+}
+
+Eigen::VectorXd newton_step(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& residual) {
+  return jacobian.fullPivLu().solve(-residual);
+}
+
+struct Iterate {
+  Eigen::VectorXd x;
+  PointSystemEvaluation eval;
+};
+
+// The evaluation with the Jacobian the solver uses: analytic, or central differences.
+PointSystemEvaluation evaluate_with_jacobian(PointSystem& system, const Eigen::VectorXd& x, bool& used_difference) {
+  PointSystemEvaluation eval = system.evaluate(x);
+  if (!eval.analytic) {
+    eval.jacobian = difference_jacobian(system, x, 1e-6 * system.length_scale());
+    used_difference = true;
+  }
+  return eval;
+}
+
+// The trust-region iteration of the spec. Returns true when converged; x and eval then hold
+// the accepted state.
+bool trust_region(PointSystem& system, Iterate& it, const PointEquilibriumSettings& settings,
+                  int& iterations, bool& used_difference, std::string& reason) {
+  const auto converged = [&](const PointSystemEvaluation& e) {
+    return e.residual.lpNorm<Eigen::Infinity>() <= settings.tolerance * e.force_scale;
+  };
+  if (converged(it.eval)) return true;
+  Eigen::VectorXd step = newton_step(it.eval.jacobian, it.eval.residual);
+  double radius = step.norm();  // the first trust radius is the first Newton step
+  for (; iterations < settings.trust_region_iterations; ++iterations) {
+    if (!step.allFinite()) {
+      reason = "the Jacobian is singular";
+      return false;
+    }
+    Eigen::VectorXd trial_step = step;
+    if (trial_step.norm() > radius) trial_step *= radius / trial_step.norm();
+    const Eigen::VectorXd x_trial = it.x + trial_step;
+    bool accepted = false;
+    PointSystemEvaluation trial;
+    Eigen::VectorXd next_step;
+    try {
+      trial = evaluate_with_jacobian(system, x_trial, used_difference);
+      next_step = newton_step(trial.jacobian, trial.residual);
+      const bool lower = trial.residual.norm() < it.eval.residual.norm();
+      const bool valley = next_step.allFinite() && next_step.norm() <= 0.5 * trial_step.norm();
+      accepted = trial.residual.allFinite() && (lower || valley);
+    } catch (const Error& error) {
+      reason = error.what();
+    }
+    if (accepted) {
+      system.accept();  // the differences (residual_at) left the trial of x_trial in place
+      it.x = x_trial;
+      it.eval = std::move(trial);
+      if (converged(it.eval)) {
+        ++iterations;
+        return true;
+      }
+      radius = std::max(radius, kGrowth * trial_step.norm());
+      step = next_step;
+    } else {
+      radius = 0.5 * trial_step.norm();
+      if (radius <= 1e-14 * (1.0 + it.x.lpNorm<Eigen::Infinity>())) {
+        reason = "the trust radius collapsed (" + (reason.empty() ? std::string("no step lowers the residual") : reason) + ")";
+        return false;
+      }
+    }
+  }
+  reason = "the trust region did not converge in " + std::to_string(settings.trust_region_iterations) + " iterations";
+  return false;
+}
+
+}  // namespace
+
+Eigen::MatrixXd difference_jacobian(PointSystem& system, const Eigen::VectorXd& x, double h) {
+  const int n = static_cast<int>(x.size());
+  Eigen::MatrixXd jacobian(n, n);
+  Eigen::VectorXd probe = x;
+  for (int k = 0; k < n; ++k) {
+    probe[k] = x[k] + h;
+    const Eigen::VectorXd plus = system.residual_at(probe);
+    probe[k] = x[k] - h;
+    const Eigen::VectorXd minus = system.residual_at(probe);
+    probe[k] = x[k];
+    jacobian.col(k) = (plus - minus) / (2.0 * h);
+  }
+  return jacobian;
+}
+
+PointEquilibriumResult solve_point_equilibrium(PointSystem& system, const Eigen::VectorXd& x0,
+                                               const PointEquilibriumSettings& settings) {
+  PointEquilibriumResult result;
+  bool used_difference = false;
+  Iterate it{x0, evaluate_with_jacobian(system, x0, used_difference)};
+  system.accept();
+  int iterations = 0;
+  std::string reason;
+  bool ok = false;
+  if (settings.trust_region_iterations > 0) {
+    ok = trust_region(system, it, settings, iterations, used_difference, reason);
+    result.solver = "trust-region Newton";
+  } else {
+    reason = "the trust region was skipped";
+  }
+  if (!ok && settings.use_kinsol) {
+    Eigen::VectorXd x = it.x;
+    int kinsol_iterations = 0;
+    std::string kinsol_reason;
+    const double tolerance = settings.tolerance * it.eval.force_scale;
+    if (solve_point_equilibrium_kinsol(system, x, tolerance, settings.kinsol_iterations, kinsol_iterations,
+                                       kinsol_reason)) {
+      it.x = x;
+      it.eval = evaluate_with_jacobian(system, x, used_difference);
+      system.accept();
+      ok = it.eval.residual.lpNorm<Eigen::Infinity>() <= settings.fail_tolerance * it.eval.force_scale;
+      result.solver = "KINSOL";
+    }
+    iterations += kinsol_iterations;
+    reason += "; KINSOL: " + (kinsol_reason.empty() ? std::string("converged") : kinsol_reason);
+  }
+  result.x = it.x;
+  result.residual_norm = it.eval.residual.lpNorm<Eigen::Infinity>();
+  result.force_scale = it.eval.force_scale;
+  result.iterations = iterations;
+  result.difference_jacobian = used_difference;
+  const int worst = largest_entry(it.eval.residual);
+  if (!ok && result.residual_norm > settings.fail_tolerance * result.force_scale) {
+    throw ConvergenceError(system.object_name(worst), "static force balance",
+                           "was not found: residual " + format_value(result.residual_norm) +
+                               " N against a force scale of " + format_value(result.force_scale) + " N (" +
+                               reason + ")");
+  }
+  // Stability: the symmetric part of the stiffness -dR/dx is positive semi-definite.
+  const Eigen::MatrixXd stiffness = -0.5 * (it.eval.jacobian + it.eval.jacobian.transpose());
+  const Eigen::VectorXd eigenvalues = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(stiffness).eigenvalues();
+  result.min_stiffness_eigenvalue = eigenvalues.minCoeff();
+  const double magnitude = std::max(eigenvalues.cwiseAbs().maxCoeff(), 1e-300);
+  if (result.min_stiffness_eigenvalue < -1e-8 * magnitude) {
+    throw AdmissibilityError(system.object_name(worst), "static force balance",
+                             "is unstable: the stiffness has a negative eigenvalue",
+                             format_value(result.min_stiffness_eigenvalue) + " N/m");
+  }
+  return result;
+}
+
+}  // namespace cabledyn::statics

@@ -122,19 +122,25 @@ PointEquilibriumResult solve_point_equilibrium(PointSystem& system, const Eigen:
     reason = "the trust region was skipped";
   }
   if (!ok && settings.use_kinsol) {
-    Eigen::VectorXd x = it.x;
-    int kinsol_iterations = 0;
+    // KINSOL's tolerance is absolute: the force scale of the start may be far from that of the
+    // balance (an overstretched first guess), so a pass ending above the relative tolerance at
+    // its own scale is repeated from there.
     std::string kinsol_reason;
-    const double tolerance = settings.tolerance * it.eval.force_scale;
-    if (solve_point_equilibrium_kinsol(system, x, tolerance, settings.kinsol_iterations, kinsol_iterations,
-                                       kinsol_reason)) {
+    for (int pass = 0; pass < 3 && !ok; ++pass) {
+      Eigen::VectorXd x = it.x;
+      int kinsol_iterations = 0;
+      kinsol_reason.clear();
+      const double tolerance = settings.tolerance * it.eval.force_scale;
+      const bool converged = solve_point_equilibrium_kinsol(system, x, tolerance, settings.kinsol_iterations,
+                                                            kinsol_iterations, kinsol_reason);
+      iterations += kinsol_iterations;
+      if (!converged) break;
       it.x = x;
       it.eval = evaluate_with_jacobian(system, x, used_difference);
       system.accept();
-      ok = it.eval.residual.lpNorm<Eigen::Infinity>() <= settings.fail_tolerance * it.eval.force_scale;
       result.solver = "KINSOL";
+      ok = it.eval.residual.lpNorm<Eigen::Infinity>() <= settings.tolerance * it.eval.force_scale;
     }
-    iterations += kinsol_iterations;
     reason += "; KINSOL: " + (kinsol_reason.empty() ? std::string("converged") : kinsol_reason);
   }
   result.x = it.x;

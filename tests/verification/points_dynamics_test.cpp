@@ -52,7 +52,7 @@ struct ConnectorRun {
   std::vector<double> fairlead_tension, connector_tension;  // every 0.1 s
 };
 
-ConnectorRun run_connector(double dt) {
+ConnectorRun run_connector(double dt, bool single_line = false) {
   line::TensionLineType chain = test::line_type(0.1, 60.0, 6e8, -0.5);
   chain.cd_normal = 1.2;
   chain.ca_normal = 1.0;
@@ -61,17 +61,26 @@ ConnectorRun run_connector(double dt) {
   spec.points.push_back({1, PointKind::kCoupled, {0.0, 0.0, -10.0}, 0});
   spec.points.push_back({2, PointKind::kFree, {70.0, 0.0, -60.0}, 0});  // Mass = Vol = 0
   spec.points.push_back({3, PointKind::kFixed, {150.0, 0.0, -100.0}, 0});
-  spec.lines.push_back({1, 1, 2, {{chain, 80.0, 16}}, false, false, 0});
-  spec.lines.push_back({2, 2, 3, {{chain, 100.0, 20}}, false, false, 0});
-  const double omega = 2.0 * std::numbers::pi / 10.0, amplitude = 1.0;
+  if (single_line) {
+    spec.points.erase(spec.points.begin() + 1);
+    spec.lines.push_back({1, 1, 3, {{chain, 85.0, 17}, {chain, 105.0, 21}}, false, false, 0});
+  } else {
+    spec.lines.push_back({1, 1, 2, {{chain, 85.0, 17}}, false, false, 0});
+    spec.lines.push_back({2, 2, 3, {{chain, 105.0, 21}}, false, false, 0});
+  }
+  const double omega = 2.0 * std::numbers::pi / 10.0, amplitude = 2.0;
   for (int k = 0; k <= 1000; ++k) {
     const double t = 0.01 * k;
     MotionSample sample;
     sample.time = t;
     sample.point = 1;
-    sample.motion.position = Eigen::Vector3d(-amplitude * (1.0 - std::cos(omega * t)), 0.0, -10.0);
-    sample.motion.velocity = Eigen::Vector3d(-amplitude * omega * std::sin(omega * t), 0.0, 0.0);
-    sample.motion.acceleration = Eigen::Vector3d(-amplitude * omega * omega * std::cos(omega * t), 0.0, 0.0);
+    // x = -A (1 - cos wt)^2 / 4: starts from rest with zero acceleration and jerk, so the
+    // start excites no axial ringing that a fine step would resolve and a coarse one damp.
+    const double c = std::cos(omega * t), sn = std::sin(omega * t);
+    sample.motion.position = Eigen::Vector3d(-0.25 * amplitude * (1 - c) * (1 - c), 0.0, -10.0);
+    sample.motion.velocity = Eigen::Vector3d(-0.5 * amplitude * omega * (1 - c) * sn, 0.0, 0.0);
+    sample.motion.acceleration =
+        Eigen::Vector3d(-0.5 * amplitude * omega * omega * (sn * sn + (1 - c) * c), 0.0, 0.0);
     spec.motion.push_back(sample);
   }
   Model model(spec);
@@ -83,7 +92,7 @@ ConnectorRun run_connector(double dt) {
     model.advance(dt);
     if (step % per_sample == 0) {
       run.fairlead_tension.push_back(model.lines()[0].end_force.head<3>().norm());
-      run.connector_tension.push_back(model.lines()[0].end_force.tail<3>().norm());
+      run.connector_tension.push_back(single_line ? 0.0 : model.lines()[0].end_force.tail<3>().norm());
     }
   }
   return run;
@@ -96,6 +105,15 @@ double max_difference(const std::vector<double>& a, const std::vector<double>& b
 }
 
 double max_value(const std::vector<double>& a) { return *std::max_element(a.begin(), a.end()); }
+
+// A massless connector between two lines is an ordinary node of one line of both sections: the
+// junction scheme reproduces the single line's step (the same generalised-alpha equations).
+TEST(PointsDynamics, MasslessConnectorJoinsTwoLinesAsOneLine) {
+  const ConnectorRun joined = run_connector(0.1), single = run_connector(0.1, true);
+  const double difference = max_difference(joined.fairlead_tension, single.fairlead_tension);
+  std::printf("connector vs one line at dt 0.1: %.3e N of %.1f N\n", difference, max_value(single.fairlead_tension));
+  EXPECT_LT(difference, 1e-5 * max_value(single.fairlead_tension));
+}
 
 TEST(PointsDynamics, MasslessConnectorIsStableAtLargeStepsAndSecondOrder) {
   const ConnectorRun reference = run_connector(0.005);

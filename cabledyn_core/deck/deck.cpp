@@ -41,6 +41,22 @@ const RodType* find_rod_type(const Deck& deck, const std::string& name) noexcept
   return find_by_name(deck.rod_types, name);
 }
 
+bool is_net_buoyant(const Deck& deck, const LineType& type) noexcept {
+  constexpr double kPi = 3.14159265358979323846;
+  if (type.ei != 0.0) return false;
+  const double rho = deck.options.water_density.value;
+  double mass = type.mass_per_length;
+  double diameter = type.diameter;
+  for (const EquivalentBuoyancy& row : deck.equivalent_buoyancy) {
+    if (!iequals(row.type_name, type.name)) continue;
+    if (!(deck.options.gravity.value > 0.0)) return false;
+    diameter = row.diameter;
+    mass = row.submerged_weight / deck.options.gravity.value + rho * kPi * diameter * diameter / 4.0;
+  }
+  // A negative dry mass is the EQUIVALENT BUOYANCY row's own error.
+  return mass >= 0.0 && mass <= rho * kPi * diameter * diameter / 4.0;
+}
+
 const char* section_name(SectionKind kind) noexcept {
   switch (kind) {
     case SectionKind::kLineTypes: return "LINE TYPES";

@@ -82,7 +82,17 @@ using AxialDamping = std::variant<LinearDamping, TwoPartDamping>;
 /// Which order the four hydrodynamic columns of a 10-column row were written in.
 enum class HydroColumnOrder {
   kCableDyn,  ///< Cd_n Cd_t Ca_n Ca_t (header names Cdt or Cd_t, or no header)
-  kMoorDyn,   ///< Cd Ca CdAx CaAx (header names CdAx or CaAx)
+  kMoorDyn,   ///< Cd Ca CdAx CaAx (header names CdAx or CaAx, or MoorDyn v1's Can Cat Cdn Cdt;
+              ///< always for 11- and 13-column rows)
+};
+
+/// MoorDyn v2's vortex-induced-vibration columns after CaAx: 11 columns give `Cl` (dF, cF
+/// then take MoorDyn's Thorsen defaults 0.08 and 0.18), 13 give `Cl dF cF`. Cl = 0 disables
+/// VIV, as in MoorDyn.
+struct VivCoefficients {
+  double lift_coefficient{0.0};     ///< Cl, -
+  double frequency_range{0.08};     ///< dF, -
+  double frequency_centre{0.18};    ///< cF, -
 };
 
 /// The four extra columns of a 14-column row, as written. All zero or all positive; all zero
@@ -107,6 +117,7 @@ struct LineType {
   std::optional<SectionColumns> section_columns;  ///< 14-column rows only
   double cd_normal{0.0}, cd_tangential{0.0}, ca_normal{0.0}, ca_tangential{0.0};
   HydroColumnOrder column_order{HydroColumnOrder::kCableDyn};
+  std::optional<VivCoefficients> viv;  ///< 11- and 13-column MoorDyn rows only
   int line{0};
 };
 
@@ -161,6 +172,9 @@ struct LineOutputs {
   bool positions{false};    ///< p: <out_root>.Line<ID>.p.out
   bool tensions{false};     ///< t: <out_root>.Line<ID>.t.out
   bool range_graph{false};  ///< r: <out_root>.Line<ID>.range.out
+  /// MoorDyn v2's other flags as written, once each (v U D V K c s d b: velocities, wave
+  /// velocities, drag, VIV, curvature, damping, strain, strain rate, buoyancy); not written yet.
+  std::string moordyn_flags;
   std::string as_written{"-"};
 };
 
@@ -278,6 +292,9 @@ enum class BodyKind {
   kPoint3,   ///< 3-DOF buoy or clump
   kRigid6,   ///< free 6-DOF rigid body (`Rigid6`, MoorDyn `Free`)
   kCoupled,  ///< Rigid6 whose pose follows the host or motionFile (`Coupled`, `Vessel`)
+  /// MoorDyn v2 `CoupledPinned`: the host drives the position, the rotation is free. Parsed;
+  /// the model builder refuses it by name.
+  kCoupledPinned,
 };
 
 enum class BodyRowForm {
@@ -387,6 +404,13 @@ const Body* find_body(const Deck& deck, int id) noexcept;
 const Rod* find_rod(const Deck& deck, int id) noexcept;
 const RodType* find_rod_type(const Deck& deck, const std::string& name) noexcept;
 const Turbine* find_turbine(const Deck& deck, int id) noexcept;
+
+/// True if an EI = 0 line type, as a section uses it, is net-buoyant: its dry mass (or the
+/// mass an EQUIVALENT BUOYANCY row gives it) is at most the mass of the water it displaces.
+/// MoorDyn floats such a line; the original CableDyn refuses it, and so does our model builder
+/// (by name, when the deck is run). False for finite-EI types and when g = 0 with an
+/// EQUIVALENT BUOYANCY row (that row's own error).
+bool is_net_buoyant(const Deck& deck, const LineType& type) noexcept;
 
 /// The canonical name of a section ("LINE TYPES").
 const char* section_name(SectionKind kind) noexcept;

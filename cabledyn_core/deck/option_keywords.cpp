@@ -127,6 +127,15 @@ constexpr std::array kSpellings{
     CD_OPTION("fileIC", kFileIc, "fileIC", S),
     CD_OPTION("disableOutTime", kDisableOutTime, "disableOutTime", S),
     CD_OPTION("ICgenDynamic", kIcGenDynamic, "ICgenDynamic", S),
+    // MoorDyn v2's other spellings of the same keys (MoorDyn2.cpp readOptionsLine).
+    CD_OPTION("ICdt", kDtIc, "dtIC", S),
+    CD_OPTION("ICTmax", kTMaxIc, "TmaxIC", S),
+    CD_OPTION("ICDfac", kCdScaleIc, "CdScaleIC", S),
+    CD_OPTION("ICthresh", kThreshIc, "threshIC", S),
+    CD_OPTION("GenDynamicIC", kIcGenDynamic, "ICgenDynamic", S),
+    CD_OPTION("ICfile", kFileIc, "fileIC", S),
+    // MoorDyn-F's switch for its own output file (MoorDyn v2 ignores it with a warning).
+    CD_OPTION("OutSwitch", kOutSwitch, "OutSwitch", S),
     CD_OPTION("ICmode", kIcMode, "ICmode", R),
     CD_OPTION("mu_kT", kMuKt, "mu_kT", R),
     CD_OPTION("mu_kA", kMuKa, "mu_kA", R),

@@ -19,7 +19,7 @@ enum class OptionId {
   kVesselRef, kWaterKin, kDtWave, kCurrents,
   // MoorDyn compatibility (accepted and ignored).
   kTScheme, kDtIc, kTMaxIc, kCdScaleIc, kThreshIc, kWriteLog, kDtOut, kCfl, kFileIc,
-  kDisableOutTime, kIcGenDynamic,
+  kDisableOutTime, kIcGenDynamic, kOutSwitch,
   // Rejected by name.
   kIcMode, kMuKt, kMuKa, kMooringFriction,
 };

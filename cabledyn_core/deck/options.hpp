@@ -97,7 +97,9 @@ struct WaveSpec {
 
 /// The `WaterKin` (`WaveKin`) value.
 struct WaterKinSpec {
-  enum class Kind { kNone, kMoorDynC3, kMoorDynC7, kFile, kSeaState };
+  /// kMoorDynC1: MoorDyn-C `WaveKin 1`, the host sets the kinematics node by node through
+  /// its API (no file; a standalone run has no source for them).
+  enum class Kind { kNone, kMoorDynC3, kMoorDynC7, kFile, kSeaState, kMoorDynC1 };
   Kind kind{Kind::kNone};
   FilePath file;  ///< kFile: the MoorDyn-F WaterKin file; kMoorDynC3/7: the fixed-name file
 };
@@ -105,8 +107,8 @@ struct WaterKinSpec {
 /// Every OPTIONS keyword with its default (docs/options.md has the table of each).
 struct Options {
   // Environment and seabed.
-  Setting<double> gravity{9.80665};         ///< g (gravity), m/s^2
-  Setting<double> water_density{1025.0};    ///< rhoW (WtrDnsty, water_density, rho), kg/m^3
+  Setting<double> gravity{9.80665};         ///< g (gravity), m/s^2; 0 = no gravity (MoorDyn)
+  Setting<double> water_density{1025.0};    ///< rhoW (WtrDnsty, water_density, rho), kg/m^3; 0 = vacuum
   Setting<std::optional<double>> water_depth;          ///< WtrDpth (water_depth), m; absent: no seabed
   Setting<std::optional<FilePath>> bathymetry_file;    ///< bathymetryFile (seafloorFile, ...)
   Setting<double> seabed_stiffness{1.0e5};  ///< kBot (kb), Pa/m
@@ -175,6 +177,7 @@ struct Options {
   Setting<std::optional<FilePath>> file_ic;      ///< fileIC (a MoorDyn state file; never opened)
   Setting<std::optional<double>> disable_out_time;  ///< disableOutTime
   Setting<std::optional<double>> ic_gen_dynamic;    ///< ICgenDynamic
+  Setting<std::optional<double>> out_switch;        ///< OutSwitch (MoorDyn-F's own output file)
 
   /// Every OPTIONS row in deck order.
   std::vector<OptionRecord> records;

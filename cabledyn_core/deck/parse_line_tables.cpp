@@ -1,6 +1,7 @@
 // Readers of the line tables: LINE TYPES, POINTS, LINES, SECTIONS and the optional line
 // sections (SYROPE IC, END CONNECTIONS, EQUIVALENT BUOYANCY, ATTACHMENTS, FAILURE, CONTROL).
 // Each reads one row's columns; ranges, ids and combinations are validation's (validate*.cpp).
+#include <algorithm>
 #include <cmath>
 
 #include "cabledyn_core/deck/numbers.hpp"
@@ -92,11 +93,15 @@ double coefficient(RowReader& row, int column) {
 
 bool parse_point_type(const std::string& text, Point& point) {
   point.type_as_written = text;
-  if (iequals(text, "Fixed")) {
+  // Besides the original's words, MoorDyn v2's: Anchor, Fix; Fairlead, Ves, Cpld; Point, Con.
+  const auto is = [&](std::initializer_list<const char*> words) {
+    return std::any_of(words.begin(), words.end(), [&](const char* word) { return iequals(text, word); });
+  };
+  if (is({"Fixed", "Anchor", "Fix"})) {
     point.kind = PointKind::kFixed;
-  } else if (iequals(text, "Coupled") || iequals(text, "Vessel")) {
+  } else if (is({"Coupled", "Vessel", "Fairlead", "Ves", "Cpld"})) {
     point.kind = PointKind::kCoupled;
-  } else if (iequals(text, "Connect")) {
+  } else if (is({"Connect", "Point", "Con"})) {
     point.kind = PointKind::kConnect;
   } else if (iequals(text, "Free")) {
     point.kind = PointKind::kFree;
@@ -162,9 +167,13 @@ void read_outputs(RowReader& row, int column, LineOutputs& outputs) {
     if (flag == 'p') outputs.positions = true;
     else if (flag == 't') outputs.tensions = true;
     else if (flag == 'r') outputs.range_graph = true;
-    else {
+    else if (std::string_view("vUDVKcsdb").find(c) != std::string_view::npos) {
+      // MoorDyn v2's other per-line file columns (case-sensitive there): parsed, and refused
+      // by name when the deck is run (model/deck_to_spec), since we write no such file yet.
+      if (outputs.moordyn_flags.find(c) == std::string::npos) outputs.moordyn_flags += c;
+    } else {
       row.fail("LINES Outputs flag \"" + std::string(1, c) + "\" in \"" + text +
-               "\" is not supported (use p, t, r or -)");
+               "\" is not supported (use p, t, r or -, or MoorDyn's v, U, D, V, K, c, s, d, b)");
       return;
     }
   }
@@ -192,7 +201,19 @@ int prefixed_number(std::string_view text, std::string_view prefix, std::string_
 void read_line_type_header(ParseState& state, const Record& record) {
   if (state.line_type_data_seen) return;
   const std::string upper = to_upper(record.text);
-  if (upper.find("CDAX") != std::string::npos || upper.find("CAAX") != std::string::npos)
+  // MoorDyn v1's names in its order (Can Cat Cdn Cdt): MoorDyn v2 reads these columns by
+  // position as Cd Ca CdAx CaAx whatever the header says, so the values mean that.
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < upper.size();) {
+    while (i < upper.size() && is_separator(upper[i])) ++i;
+    const std::size_t start = i;
+    while (i < upper.size() && !is_separator(upper[i])) ++i;
+    if (i > start) names.push_back(upper.substr(start, i - start));
+  }
+  const auto at = [&](const char* name) { return std::find(names.begin(), names.end(), name) - names.begin(); };
+  const auto count = static_cast<std::ptrdiff_t>(names.size());
+  const bool moordyn_v1 = at("CAN") < count && at("CDN") < count && at("CAN") < at("CDN");
+  if (upper.find("CDAX") != std::string::npos || upper.find("CAAX") != std::string::npos || moordyn_v1)
     state.line_type_order = HydroColumnOrder::kMoorDyn;
   else if (upper.find("CDT") != std::string::npos || upper.find("CD_T") != std::string::npos)
     state.line_type_order = HydroColumnOrder::kCableDyn;
@@ -201,9 +222,10 @@ void read_line_type_header(ParseState& state, const Record& record) {
 void read_line_type(ParseState& state, RowReader& row) {
   state.line_type_data_seen = true;
   if (!row.check_plain_tokens({4})) return;
-  if (!row.require_columns({10, 14},
+  if (!row.require_columns({10, 11, 13, 14},
                            "LINE TYPES row needs 10 cols (TypeName Diam MassDenInAir EA BA/-zeta EI "
-                           "Cd_n Cd_t Ca_n Ca_t) or 14 cols (with GAs GJ Irt Irn after EI)"))
+                           "Cd_n Cd_t Ca_n Ca_t), 14 cols (with GAs GJ Irt Irn after EI), or MoorDyn's 11 "
+                           "or 13 cols (Cd Ca CdAx CaAx then Cl [dF cF])"))
     return;
   LineType type;
   type.line = row.line();
@@ -222,7 +244,20 @@ void read_line_type(ParseState& state, RowReader& row) {
   const double c2 = coefficient(row, hydro + 1);
   const double c3 = coefficient(row, hydro + 2);
   const double c4 = coefficient(row, hydro + 3);
-  type.column_order = row.size() == 10 ? state.line_type_order : HydroColumnOrder::kCableDyn;
+  const bool viv_columns = row.size() == 11 || row.size() == 13;
+  if (viv_columns) {
+    // MoorDyn v2 reads the columns after EI by position: Cd Ca CdAx CaAx Cl [dF cF].
+    VivCoefficients viv;
+    viv.lift_coefficient = coefficient(row, 11);
+    if (row.size() == 13) {
+      viv.frequency_range = coefficient(row, 12);
+      viv.frequency_centre = coefficient(row, 13);
+    }
+    type.viv = viv;
+  }
+  type.column_order = viv_columns ? HydroColumnOrder::kMoorDyn
+                      : row.size() == 10 ? state.line_type_order
+                                         : HydroColumnOrder::kCableDyn;
   if (type.column_order == HydroColumnOrder::kMoorDyn) {
     type.cd_normal = c1;  // Cd Ca CdAx CaAx
     type.ca_normal = c2;
@@ -248,7 +283,8 @@ void read_point(ParseState& state, RowReader& row) {
   const std::string type = row.text(2);
   if (row.ok() && !parse_point_type(type, point))
     row.fail("POINTS type \"" + type + "\" is not supported (Fixed, Coupled, Vessel, Connect, Free, "
-             "Body<N>, Rod<N>A, Rod<N>B, Turbine<J>, T<J>)");
+             "Body<N>, Rod<N>A, Rod<N>B, Turbine<J>, T<J>; MoorDyn's Anchor, Fix, Fairlead, Ves, Cpld, "
+             "Point, Con)");
   point.position = {row.real(3), row.real(4), row.real(5)};
   point.short_form = row.size() == 5;
   if (!point.short_form) {

@@ -20,9 +20,10 @@ void read_moordyn_body(RowReader& row, Body& body) {
   } else if (iequals(type, "Coupled") || iequals(type, "Vessel")) {
     body.kind = BodyKind::kCoupled;
   } else if (iequals(type, "CoupledPinned")) {
-    row.fail("BODIES attachment \"" + type + "\" is not supported (CoupledPinned bodies are rejected by name)");
+    body.kind = BodyKind::kCoupledPinned;
   } else {
-    row.fail("BODIES attachment \"" + type + "\" is not supported in a MoorDyn v2 row (Free, Coupled, Vessel)");
+    row.fail("BODIES attachment \"" + type + "\" is not supported in a MoorDyn v2 row (Free, Coupled, Vessel, "
+             "CoupledPinned)");
   }
   body.position = {row.real(3), row.real(4), row.real(5)};
   body.attitude_deg = {row.real(6), row.real(7), row.real(8)};
@@ -73,9 +74,9 @@ void read_cabledyn_body(RowReader& row, Body& body) {
   } else if (iequals(type, "Coupled") || iequals(type, "Vessel")) {
     body.kind = BodyKind::kCoupled;
   } else if (iequals(type, "CoupledPinned")) {
-    row.fail("BODIES type \"" + type + "\" is not supported (CoupledPinned bodies are rejected by name)");
+    body.kind = BodyKind::kCoupledPinned;
   } else {
-    row.fail("BODIES type \"" + type + "\" is not supported (Point3, Rigid6, Coupled, Vessel)");
+    row.fail("BODIES type \"" + type + "\" is not supported (Point3, Rigid6, Coupled, Vessel, CoupledPinned)");
   }
   body.position = {row.real(3), row.real(4), row.real(5)};
   body.attitude_deg = {row.real(6), row.real(7), row.real(8)};

@@ -50,8 +50,13 @@ class OptionRow {
         fail("OPTION " + std::string(name()) + " value \"" + token.text + "\" is subnormal");
         return false;
       default:
-        fail("malformed numeric OPTION value \"" + token.text + "\" for " + name() +
-             " (write one plain number with a \".\" decimal point)");
+        // MoorDyn's test templates (time_schemes.txt) hold @NAME@ placeholders for a script.
+        if (token.text.size() >= 3 && token.text.front() == '@' && token.text.back() == '@')
+          fail("OPTION " + std::string(name()) + " value \"" + token.text +
+               "\" is a template placeholder; substitute a value before reading the deck");
+        else
+          fail("malformed numeric OPTION value \"" + token.text + "\" for " + name() +
+               " (write one plain number with a \".\" decimal point)");
         return false;
     }
   }
@@ -180,8 +185,7 @@ void read_water_kin(OptionRow& option, const Token& token, const std::string& di
       spec.kind = WaterKinSpec::Kind::kMoorDynC7;
       spec.file = resolve_path("wave_frequencies.txt", directory);
     } else if (value == 1.0) {
-      return option.fail("OPTION WaterKin 1 is not supported: MoorDyn-C WaveKin 1 sets the kinematics node "
-                         "by node through the MoorDyn-C API, and a deck has no source for them");
+      spec.kind = WaterKinSpec::Kind::kMoorDynC1;
     } else if (value == 2.0) {
       return option.fail("OPTION WaterKin 2 is not supported: the MoorDyn-C FFT grid; WaterKin 7 evaluates "
                          "the components of the same wave_frequencies.txt exactly");
@@ -234,10 +238,13 @@ void read_scalar(OptionRow& option, const detail::OptionKeyword& keyword, const 
   static const auto non_negative = [](double x) { return x >= 0.0; };
   switch (keyword.id) {
     case OptionId::kGravity:
-      return real_in(option, v, o.gravity, [](double x) { return x > 0.0 && x <= 1e3; }, "> 0 and at most 1e3 m/s^2");
+      // Superset: 0 is MoorDyn's weightless deck (the original needs g > 0).
+      return real_in(option, v, o.gravity, [](double x) { return x >= 0.0 && x <= 1e3; },
+                     ">= 0 and at most 1e3 m/s^2");
     case OptionId::kWaterDensity:
-      return real_in(option, v, o.water_density, [](double x) { return x > 0.0 && x <= 1e5; },
-                     "> 0 and at most 1e5 kg/m^3");
+      // Superset: 0 is MoorDyn's deck in vacuum, no buoyancy, drag or added mass.
+      return real_in(option, v, o.water_density, [](double x) { return x >= 0.0 && x <= 1e5; },
+                     ">= 0 and at most 1e5 kg/m^3");
     case OptionId::kWaterDepth:
       return optional_real_in(option, v, o.water_depth, [](double x) { return x > 0.0 && x <= 1e6; },
                               "> 0 and at most 1e6 m");
@@ -343,6 +350,7 @@ void read_scalar(OptionRow& option, const detail::OptionKeyword& keyword, const 
     case OptionId::kFileIc: return path_in(option, v, o.file_ic, false);
     case OptionId::kDisableOutTime: return ignored_number(option, v, o.disable_out_time);
     case OptionId::kIcGenDynamic: return ignored_number(option, v, o.ic_gen_dynamic);
+    case OptionId::kOutSwitch: return ignored_number(option, v, o.out_switch);
     default:
       return option.fail("OPTION " + option.spelled() + " cannot be read as a scalar record");
   }

@@ -268,7 +268,10 @@ Deck read_deck(const std::filesystem::path& path, const ParseSettings& settings)
   bool readable = false;
   const std::string text = read_file(path, reporter, readable);
   Deck deck = parse_deck(text, path.string(), settings);
-  if (settings.check_files) check_auxiliary_files(deck, reporter);
+  if (settings.check_files) {
+    resolve_moordyn_seafloor_path(deck);
+    check_auxiliary_files(deck, reporter);
+  }
   return deck;
 }
 
@@ -294,7 +297,10 @@ CheckReport check_deck(const std::filesystem::path& path, const ParseSettings& s
   DroppedIds dropped;
   report.deck = read_text(text, path.string(), reporter, dropped);
   validate_deck(*report.deck, settings.use, reporter, dropped);
-  if (settings.check_files) check_auxiliary_files(*report.deck, reporter);
+  if (settings.check_files) {
+    resolve_moordyn_seafloor_path(*report.deck);
+    check_auxiliary_files(*report.deck, reporter);
+  }
   report.diagnostics = reporter.diagnostics();
   return report;
 }

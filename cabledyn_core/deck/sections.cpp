@@ -19,6 +19,8 @@ constexpr std::array kSpellings{
     Spelling{"LINE DICTIONARY", SectionKind::kLineTypes},
     Spelling{"BODIES", SectionKind::kBodies},
     Spelling{"BODY", SectionKind::kBodies},
+    Spelling{"BODY LIST", SectionKind::kBodies},        // MoorDyn v2
+    Spelling{"BODY PROPERTIES", SectionKind::kBodies},  // MoorDyn v2
     Spelling{"ROD TYPES", SectionKind::kRodTypes},
     Spelling{"RODTYPES", SectionKind::kRodTypes},
     Spelling{"ROD DICTIONARY", SectionKind::kRodTypes},
@@ -29,8 +31,11 @@ constexpr std::array kSpellings{
     Spelling{"CONNECTION PROPERTIES", SectionKind::kPoints},
     Spelling{"POINT PROPERTIES", SectionKind::kPoints},
     Spelling{"CONNECTS", SectionKind::kPoints},
+    Spelling{"POINT LIST", SectionKind::kPoints},       // MoorDyn v2
+    Spelling{"NODE PROPERTIES", SectionKind::kPoints},  // MoorDyn v2
     Spelling{"LINES", SectionKind::kLines},
     Spelling{"LINE PROPERTIES", SectionKind::kLines},
+    Spelling{"LINE LIST", SectionKind::kLines},  // MoorDyn v2
     Spelling{"SECTIONS", SectionKind::kSections},
     Spelling{"SYROPE IC", SectionKind::kSyropeIc},
     Spelling{"END CONNECTIONS", SectionKind::kEndConnections},
@@ -73,6 +78,21 @@ HeaderMatch match_header(std::string_view record_text) {
       return match;
     }
   }
+  // Superset: a known name followed by a space and a description ("LINE TYPES Chain studless
+  // 0.018m"), which MoorDyn v2 reads as that section (it looks for the name inside the
+  // header). The longest known name wins, so "LINE TYPES X" is never "LINE ...".
+  std::size_t longest = 0;
+  for (const Spelling& spelling : kSpellings) {
+    const std::string_view name = spelling.name;
+    if (name.size() > longest && match.name.size() > name.size() + 1 &&
+        match.name.compare(0, name.size(), name) == 0 && match.name[name.size()] == ' ') {
+      longest = name.size();
+      match.result = HeaderMatch::Result::kSection;
+      match.kind = spelling.kind;
+      match.description = match.name.substr(name.size() + 1);
+    }
+  }
+  if (longest > 0) return match;
   match.result = HeaderMatch::Result::kUnknown;
   return match;
 }

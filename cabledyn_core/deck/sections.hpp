@@ -18,6 +18,9 @@ struct HeaderMatch {
   Result result{Result::kUnknown};
   SectionKind kind{SectionKind::kOptions};
   std::string name;  ///< the normalised name (header_name)
+  /// kSection only: the text after a known name ("CHAIN STUDLESS 0.018M" of MoorDyn's
+  /// "LINE TYPES Chain studless 0.018m"), empty for an exact name.
+  std::string description;
 };
 
 /// Matches a header record's text against the accepted spellings.

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "cabledyn_core/deck/paths.hpp"
 #include "cabledyn_core/deck/records.hpp"
 #include "cabledyn_core/deck/validate_internal.hpp"
 
@@ -57,9 +58,8 @@ void validate_options(Validation& v) {
   const Deck& deck = v.deck;
   const Options& o = deck.options;
   const bool seabed = o.water_depth.value || o.bathymetry_file.value;
-  if (o.water_depth.value && o.bathymetry_file.value)
-    v.error(std::max(o.water_depth.line, o.bathymetry_file.line),
-            "OPTIONS WtrDpth and bathymetryFile are mutually exclusive");
+  // Superset: WtrDpth beside a bathymetry file is MoorDyn's (its wave depth over a 3-D
+  // seafloor); read here, refused by name by the model builder when the deck is run.
   if (seabed && !(o.seabed_stiffness.value > 0.0))
     v.error(o.seabed_stiffness.line, "OPTION kBot " + num(o.seabed_stiffness.value) +
                                          " must be > 0 when the deck has a seabed");
@@ -79,6 +79,8 @@ void validate_options(Validation& v) {
     v.error(std::max({o.motion_file.line, o.vessel_motion.line, o.vessel_rao.line}),
             "OPTIONS motionFile, vesselMotion and vesselRAO are alternatives: a deck may activate only one");
   if (has_waves(o) && !o.water_depth.value) v.error(waves_line(o), "OPTION waves requires WtrDpth");
+  if (has_waves(o) && !(o.gravity.value > 0.0))
+    v.error(std::max(waves_line(o), o.gravity.line), "OPTION waves requires g > 0 (the dispersion relation)");
   if (!o.wave_trains.empty() && o.waves.value.model != WaveSpec::Model::kNone)
     v.error(o.wave_trains.front().line, "OPTION wavetrain rows exclude a waves row (waves on deck line " +
                                             std::to_string(o.waves.line) + ")");
@@ -219,6 +221,9 @@ void validate_for_use(Validation& v) {
     }
   if (o.water_kin.value.kind == WaterKinSpec::Kind::kSeaState)
     v.error(o.water_kin.line, "WaterKin WaveKinMod 2/SEASTATE is coupled-only");
+  if (o.water_kin.value.kind == WaterKinSpec::Kind::kMoorDynC1)
+    v.error(o.water_kin.line, "OPTION WaterKin 1 (MoorDyn-C WaveKin 1) needs a host that sets the wave kinematics "
+                              "node by node through its API; a standalone run has no source for them");
   for (const Point& p : deck.points)
     if (p.kind == PointKind::kTurbine && !find_turbine(deck, p.object_id))
       v.error(p.line, "POINT " + std::to_string(p.id) + " type " + p.type_as_written + " needs turbine " +
@@ -283,6 +288,17 @@ void check_file(Reporter& reporter, int line, const std::string& what, const std
 }
 
 }  // namespace
+
+void resolve_moordyn_seafloor_path(Deck& deck) {
+  std::optional<FilePath>& file = deck.options.bathymetry_file.value;
+  if (!file || is_absolute_path(file->as_written) || file->resolved == file->as_written) return;
+  const auto opens = [](const std::string& path) {
+    std::error_code error;
+    if (std::filesystem::is_directory(path, error)) return false;
+    return static_cast<bool>(std::ifstream(path, std::ios::binary));
+  };
+  if (!opens(file->resolved) && opens(file->as_written)) file->resolved = file->as_written;
+}
 
 void check_auxiliary_files(const Deck& deck, Reporter& reporter) {
   const Options& o = deck.options;

@@ -35,6 +35,11 @@ struct DroppedIds {
 void validate_deck(const Deck& deck, DeckUse use, Reporter& reporter,
                    const DroppedIds& dropped = {});
 
+/// MoorDyn resolves SeafloorFile against the working directory, we against the deck's: a
+/// relative bathymetry path that does not open from the deck's directory but opens from the
+/// working directory is taken from there (FilePath::resolved becomes the path as written).
+void resolve_moordyn_seafloor_path(Deck& deck);
+
 /// Reports each auxiliary file the deck names that cannot be opened for reading, on the row
 /// that names it: `cannot open motionFile: <resolved path>`.
 void check_auxiliary_files(const Deck& deck, Reporter& reporter);

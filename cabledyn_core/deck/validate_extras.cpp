@@ -167,6 +167,10 @@ void validate_equivalent_buoyancy(Validation& v) {
     if (!(row.diameter >= 1e-6 && row.diameter <= 1e3))
       v.error(row.line, label + ": Diam " + num(row.diameter) + " must be at least 1e-6 m and at most 1e3 m");
     const double rho = deck.options.water_density.value;
+    if (!(deck.options.gravity.value > 0.0)) {
+      v.error(row.line, label + " needs g > 0 (its submerged weight per metre gives the dry mass through g)");
+      continue;
+    }
     const double mass = row.submerged_weight / deck.options.gravity.value + rho * kPi * row.diameter * row.diameter / 4.0;
     if (mass < 0.0)
       v.error(row.line, label + " would need a negative dry mass (" + num6(mass) +

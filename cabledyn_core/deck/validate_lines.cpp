@@ -7,8 +7,6 @@
 namespace cabledyn::deck::detail {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 std::string type_label(const LineType& type) { return "LINE TYPES " + quoted(type.name); }
 
 // Checks the constitutive forms of EA and BA and the EI they need.
@@ -211,10 +209,7 @@ void validate_points(Validation& v) {
 
 void validate_lines(Validation& v) {
   const Deck& deck = v.deck;
-  const double rho = deck.options.water_density.value;
   std::map<int, int> first_line;
-  std::map<std::string, const EquivalentBuoyancy*> buoyancy;
-  for (const EquivalentBuoyancy& row : deck.equivalent_buoyancy) buoyancy.emplace(to_upper(row.type_name), &row);
   const bool dynamic_points = has_dynamic_points(deck);
   for (const Line& line : deck.lines) {
     const std::string label = "LINE " + std::to_string(line.id);
@@ -255,19 +250,8 @@ void validate_lines(Validation& v) {
       else if (section.length > 0.0 && section.length / section.num_segs < 1e-6)
         v.error(section.line, where + " element length Length/NumSegs = " + num6(section.length / section.num_segs) +
                                   " m must be at least 1e-6 m");
-      if (type && type->ei == 0.0) {
-        double mass = type->mass_per_length;
-        double diameter = type->diameter;
-        if (const auto eb = buoyancy.find(to_upper(type->name)); eb != buoyancy.end()) {
-          diameter = eb->second->diameter;
-          mass = eb->second->submerged_weight / deck.options.gravity.value + rho * kPi * diameter * diameter / 4.0;
-        }
-        // A negative dry mass is the EQUIVALENT BUOYANCY row's own error.
-        if (mass >= 0.0 && mass <= rho * kPi * diameter * diameter / 4.0)
-          v.error(section.line, where + " (line type " + quoted(type->name) +
-                                    ") is net-buoyant (dry mass <= displaced water mass); give it EI > 0 "
-                                    "(a finite-EI lazy-wave section)");
-      }
+      // A net-buoyant EI = 0 section is read (MoorDyn floats it) and refused by the model
+      // builder when the deck is run (deck::is_net_buoyant).
     }
     if (!ends_known || dynamic_points) continue;
     const Point* a = end_point(deck, line.end_a);

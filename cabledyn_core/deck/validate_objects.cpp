@@ -51,6 +51,7 @@ void validate_bodies(Validation& v) {
         if (!non_negative) v.error(body.line, "Rigid6 " + label + " requires Vol, CdA, Ca >= 0");
         break;
       case BodyKind::kCoupled:
+      case BodyKind::kCoupledPinned:
         if (!(body.mass >= 0.0 && body.inertia[0] >= 0.0 && body.inertia[1] >= 0.0 && body.inertia[2] >= 0.0) ||
             !non_negative)
           v.error(body.line, "Coupled " + label + " requires Mass, Ixx, Iyy, Izz, Vol, CdA, Ca >= 0");

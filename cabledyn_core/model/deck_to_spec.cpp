@@ -1,6 +1,7 @@
 #include "cabledyn_core/model/deck_to_spec.hpp"
 
 #include <algorithm>
+#include <sstream>
 #include <variant>
 
 #include "cabledyn_core/deck/diagnostics.hpp"
@@ -16,6 +17,15 @@ constexpr const char* kLaterBending = "bending-cable issue";
 
 deck::Diagnostic unsupported(int line, const std::string& feature, const std::string& later) {
   return {line, feature + " is not supported yet in this build (it arrives with the " + later + ")", "", "deck"};
+}
+
+// A construct the deck accepts (MoorDyn reads it) that CableDyn does not solve at all.
+deck::Diagnostic refused(int line, const std::string& text) { return {line, text, "", "deck"}; }
+
+std::string number(double value) {
+  std::ostringstream text;
+  text << value;
+  return text.str();
 }
 
 Eigen::Vector3d vec(const deck::Vec3& v) { return {v[0], v[1], v[2]}; }
@@ -42,6 +52,9 @@ std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck) {
   if (!deck.end_connections.empty())
     out.push_back(unsupported(first_line(deck.end_connections), "END CONNECTIONS", kLaterBending));
   if (!deck.syrope_ic.empty()) out.push_back(unsupported(first_line(deck.syrope_ic), "SYROPE IC", "constitutive-laws issue"));
+  for (const deck::Body& body : deck.bodies)
+    if (body.kind == deck::BodyKind::kCoupledPinned)
+      out.push_back(unsupported(body.line, "a CoupledPinned BODY (" + std::to_string(body.id) + ")", kLaterPoints));
   for (const deck::Point& point : deck.points) {
     if (point.kind != deck::PointKind::kFixed && point.kind != deck::PointKind::kCoupled)
       out.push_back(unsupported(point.line, "POINTS type \"" + point.type_as_written + "\"", kLaterPoints));
@@ -55,18 +68,45 @@ std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck) {
       out.push_back(unsupported(type.line, "BA \"" + type.ba_as_written + "\" of line type " + type.name,
                                 "constitutive-laws issue"));
   }
-  for (const deck::Line& line : deck.lines)
+  for (const deck::LineType& type : deck.line_types)
+    if (type.viv && type.viv->lift_coefficient > 0.0)
+      out.push_back(refused(type.line, "LINE TYPES " + type.name + " lift coefficient Cl = " +
+                                           number(type.viv->lift_coefficient) +
+                                           " (MoorDyn's vortex-induced vibration) is not modelled by CableDyn; "
+                                           "set Cl to 0 or drop the column"));
+  for (const deck::Line& line : deck.lines) {
     if (line.end_a.kind == deck::LineEnd::Kind::kRodEnd || line.end_b.kind == deck::LineEnd::Kind::kRodEnd)
       out.push_back(unsupported(line.line, "a line attached to a rod end", kLaterPoints));
+    if (!line.outputs.moordyn_flags.empty())
+      out.push_back(refused(line.line, "LINES Outputs flag(s) \"" + line.outputs.moordyn_flags + "\" of LINE " +
+                                           std::to_string(line.id) +
+                                           " (MoorDyn's per-line file columns) are not written by CableDyn; use p, "
+                                           "t, r or OUTPUTS channels"));
+    int index = 0;
+    for (const deck::LineSection& section : line.sections) {
+      ++index;
+      const deck::LineType* type = deck::find_line_type(deck, section.type_name);
+      if (type && deck::is_net_buoyant(deck, *type))
+        out.push_back(refused(section.line, "LINE " + std::to_string(line.id) + " section " + std::to_string(index) +
+                                                " (line type \"" + type->name +
+                                                "\") is net-buoyant (dry mass <= displaced water mass); give it "
+                                                "EI > 0 (a finite-EI lazy-wave section)"));
+    }
+  }
   const deck::Options& o = deck.options;
+  if (!(o.gravity.value > 0.0) && !deck.lines.empty())
+    out.push_back(refused(o.gravity.line, "OPTION g = 0 (no gravity) cannot be run: the EI = 0 static solve "
+                                          "hangs each line under its weight"));
+  if (o.water_depth.value && o.bathymetry_file.value)
+    out.push_back(unsupported(std::max(o.water_depth.line, o.bathymetry_file.line),
+                              "WtrDpth beside a bathymetry file (MoorDyn's wave depth over a 3-D seafloor)",
+                              kLaterSea));
   if (o.water_kin.value.kind != deck::WaterKinSpec::Kind::kNone)
     out.push_back(unsupported(o.water_kin.line, "WaterKin", kLaterSea));
   if (o.currents.value != 0) out.push_back(unsupported(o.currents.line, "Currents", kLaterSea));
   if (o.vessel_motion.value) out.push_back(unsupported(o.vessel_motion.line, "vesselMotion", kLaterPoints));
   if (o.vessel_rao.value) out.push_back(unsupported(o.vessel_rao.line, "vesselRAO", kLaterPoints));
   if (o.n_modes.value > 0) out.push_back(unsupported(o.n_modes.line, "nModes", "modal-analysis issue"));
-  for (const deck::Line& line : deck.lines)
-    if (line.outputs.range_graph) out.push_back(unsupported(line.line, "the range-graph output flag r", "outputs"));
   return out;
 }
 

@@ -43,11 +43,11 @@ class DeckFiles : public ::testing::Test {
 TEST(DeckCheck, CollectsEveryErrorAndDropsOnlyTheBadRows) {
   std::string text = replace_line(9, "1 Fixed 400.0 abc -50.0 0 0 0 0");  // point 1 dropped
   text = replace_line(16, "1 chain 410.0 0", text);                     // NumSegs out of range
-  text = replace_line(19, "50.0 WtrDpth\n0 g\nfoo bar", text);
+  text = replace_line(19, "50.0 WtrDpth\n-1 g\nfoo bar", text);
   const std::vector<std::string> errors = all_errors(text);
   ASSERT_EQ(errors.size(), 4u);
   EXPECT_EQ(errors[0], "deck line 9: column 4 value \"abc\" is not a number [row: 1 Fixed 400.0 abc -50.0 0 0 0 0]");
-  EXPECT_EQ(errors[1], "deck line 20: OPTION g value \"0\" must be > 0 and at most 1e3 m/s^2 [row: 0 g]");
+  EXPECT_EQ(errors[1], "deck line 20: OPTION g value \"-1\" must be >= 0 and at most 1e3 m/s^2 [row: -1 g]");
   EXPECT_EQ(errors[2], "deck line 21: unknown OPTION keyword \"bar\" [row: foo bar]");
   // LINE 1 names the dropped point 1: no second message for it.
   EXPECT_EQ(errors[3], "deck line 16: LINE 1 section 1 NumSegs 0 must be from 1 to 1000000");
@@ -78,10 +78,10 @@ TEST(DeckCheck, TheFirstCollectedErrorIsTheOneParseThrows) {
 }
 
 TEST(DeckCheck, AnUnknownSectionDoesNotCascadeIntoUndefinedNames) {
-  const std::vector<std::string> errors = all_errors(replace_line(3, "--- LINE TYPES Chain studless ---"));
+  const std::vector<std::string> errors = all_errors(replace_line(3, "--- CHAIN TYPES studless ---"));
   ASSERT_EQ(errors.size(), 1u);
-  EXPECT_EQ(errors[0], "deck line 3: unknown deck section \"LINE TYPES CHAIN STUDLESS\" [row: --- LINE TYPES "
-                       "Chain studless ---]");
+  EXPECT_EQ(errors[0], "deck line 3: unknown deck section \"CHAIN TYPES STUDLESS\" [row: --- CHAIN TYPES "
+                       "studless ---]");
 }
 
 TEST(DeckCheck, DeckErrorIsAnInputErrorWithFileAndLine) {

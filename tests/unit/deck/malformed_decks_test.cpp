@@ -99,18 +99,23 @@ std::vector<Case> cases() {
                "deck line 6: Syrope alpha and beta must be positive (LINE TYPES \"chain\": alpha -1.5e+08, beta 20)"});
   c.push_back({"SectionColumnsMixed", replace_line(6, "chain 0.2 200.0 1.0e9 -1.0 1.0e4 1e7 0 0.1 0.2 1.2 0.4 1.0 0.0"),
                "deck line 6: LINE TYPES \"chain\" GAs GJ Irt Irn must be all 0 or all > 0 (1e+07 0 0.1 0.2)"});
-  c.push_back({"NetBuoyant", replace_line(6, "chain 0.2 20.0 1.0e9 -1.0 0.0 1.2 0.4 1.0 0.0"),
-               "deck line 16: LINE 1 section 1 (line type \"chain\") is net-buoyant (dry mass <= displaced water "
-               "mass); give it EI > 0 (a finite-EI lazy-wave section)"});
+  c.push_back({"LineTypeTwelveColumns", replace_line(6, "chain 0.2 200.0 1.0e9 -1.0 0.0 1.2 0.4 1.0 0.0 0.1 0.2"),
+               "deck line 6: LINE TYPES row needs 10 cols (TypeName Diam MassDenInAir EA BA/-zeta EI Cd_n Cd_t Ca_n "
+               "Ca_t), 14 cols (with GAs GJ Irt Irn after EI), or MoorDyn's 11 or 13 cols (Cd Ca CdAx CaAx then Cl "
+               "[dF cF]) (found 12) [row: chain 0.2 200.0 1.0e9 -1.0 0.0 1.2 0.4 1.0 0.0 0.1 0.2]"});
+  c.push_back({"NegativeLiftCoefficient", replace_line(6, "chain 0.2 200.0 1.0e9 -1.0 0.0 1.2 0.4 1.0 0.0 -0.3"),
+               "deck line 6: column 11 value \"-0.3\" is a negative drag or added-mass coefficient [row: chain 0.2 "
+               "200.0 1.0e9 -1.0 0.0 1.2 0.4 1.0 0.0 -0.3]"});
   c.push_back({"DiameterOutOfRange", replace_line(6, "chain 2000 2e8 1.0e9 -1.0 0.0 1.2 0.4 1.0 0.0"),
                "deck line 6: LINE TYPES \"chain\" Diam 2000 must be at least 1e-6 m and at most 1e3 m"});
   // POINTS.
   c.push_back({"PointColumns", replace_line(9, "1 Fixed 400.0 0.0"),
                "deck line 9: POINTS row needs 5 cols (ID Type X Y Z) or 9 cols (ID Type X Y Z Mass Vol CdA Ca) (found "
                "4) [row: 1 Fixed 400.0 0.0]"});
-  c.push_back({"PointType", replace_line(9, "1 Anchor 400.0 0.0 -50.0"),
-               "deck line 9: POINTS type \"Anchor\" is not supported (Fixed, Coupled, Vessel, Connect, Free, Body<N>, "
-               "Rod<N>A, Rod<N>B, Turbine<J>, T<J>) [row: 1 Anchor 400.0 0.0 -50.0]"});
+  c.push_back({"PointType", replace_line(9, "1 Buoy 400.0 0.0 -50.0"),
+               "deck line 9: POINTS type \"Buoy\" is not supported (Fixed, Coupled, Vessel, Connect, Free, Body<N>, "
+               "Rod<N>A, Rod<N>B, Turbine<J>, T<J>; MoorDyn's Anchor, Fix, Fairlead, Ves, Cpld, Point, Con) [row: 1 "
+               "Buoy 400.0 0.0 -50.0]"});
   c.push_back({"DuplicatePoint", replace_line(10, "1 Coupled 0.0 0.0 0.0 0 0 0 0"),
                "deck line 10: duplicate POINT id 1 (first defined on deck line 9)"});
   c.push_back({"MassOnFixedPoint", replace_line(9, "1 Fixed 400.0 0.0 -50.0 100 0 0 0"),
@@ -130,8 +135,12 @@ std::vector<Case> cases() {
   c.push_back({"LineColumns", replace_line(13, "1 2 1 - extra"),
                "deck line 13: LINES row needs 3 cols (ID NodeA NodeB), 4 cols (ID NodeA NodeB Outputs), or the stock "
                "7 cols (ID LineType AttachA AttachB UnstrLen NumSegs Outputs) (found 5) [row: 1 2 1 - extra]"});
-  c.push_back({"OutputsFlag", replace_line(13, "1 2 1 pU"),
-               "deck line 13: LINES Outputs flag \"U\" in \"pU\" is not supported (use p, t, r or -) [row: 1 2 1 pU]"});
+  c.push_back({"OutputsFlag", replace_line(13, "1 2 1 pX"),
+               "deck line 13: LINES Outputs flag \"X\" in \"pX\" is not supported (use p, t, r or -, or MoorDyn's v, "
+               "U, D, V, K, c, s, d, b) [row: 1 2 1 pX]"});
+  c.push_back({"OutputsFlagCaseMatters", replace_line(13, "1 2 1 pu"),
+               "deck line 13: LINES Outputs flag \"u\" in \"pu\" is not supported (use p, t, r or -, or MoorDyn's v, "
+               "U, D, V, K, c, s, d, b) [row: 1 2 1 pu]"});
   c.push_back({"UndefinedPoint", replace_line(13, "1 2 9 -"), "deck line 13: LINE 1 references undefined POINT id 9"});
   c.push_back({"SameEnds", replace_line(13, "1 2 2 -"),
                "deck line 13: LINE 1 End A and End B are the same attachment (2)"});
@@ -173,8 +182,13 @@ std::vector<Case> cases() {
   c.push_back({"MalformedTensileSafety", replace_line(19, "loud tensile_safety"),
                "deck line 19: malformed tensile_safety value \"loud\" (False/F/no/n/off/0, warn/warning/monitor, or "
                "True/T/yes/y/on/1/error) [row: loud tensile_safety]"});
-  c.push_back({"GravityZero", replace_line(18, "0 g"),
-               "deck line 18: OPTION g value \"0\" must be > 0 and at most 1e3 m/s^2 [row: 0 g]"});
+  c.push_back({"GravityNegative", replace_line(18, "-9.8 g"),
+               "deck line 18: OPTION g value \"-9.8\" must be >= 0 and at most 1e3 m/s^2 [row: -9.8 g]"});
+  c.push_back({"WaterDensityNegative", replace_line(18, "-1 rhoW"),
+               "deck line 18: OPTION rhoW value \"-1\" must be >= 0 and at most 1e5 kg/m^3 [row: -1 rhoW]"});
+  c.push_back({"TemplatePlaceholder", replace_line(19, "@DT@ dtM"),
+               "deck line 19: OPTION dtM value \"@DT@\" is a template placeholder; substitute a value before reading "
+               "the deck [row: @DT@ dtM]"});
   c.push_back({"RhoInfAboveOne", replace_line(19, "1.5 rhoInf"),
                "deck line 19: OPTION rhoInf value \"1.5\" must be in [0, 1] [row: 1.5 rhoInf]"});
   c.push_back({"IntegerOptionFraction", replace_line(19, "2.5 nModes"),
@@ -193,14 +207,14 @@ std::vector<Case> cases() {
   c.push_back({"FricDamp", replace_line(19, "200 FricDamp"),
                "deck line 19: OPTION FricDamp is not supported: CableDyn applies one regularised Coulomb friction set "
                "by frictionMu, frictionMuLateral and frictionMuAxial; remove the row [row: 200 FricDamp]"});
-  c.push_back({"WaveKin1", replace_line(19, "1 WaveKin"),
-               "deck line 19: OPTION WaterKin 1 is not supported: MoorDyn-C WaveKin 1 sets the kinematics node by "
-               "node through the MoorDyn-C API, and a deck has no source for them [row: 1 WaveKin]"});
+  c.push_back({"WaveKin1Standalone", replace_line(19, "1 WaveKin"),
+               "deck line 19: OPTION WaterKin 1 (MoorDyn-C WaveKin 1) needs a host that sets the wave kinematics node "
+               "by node through its API; a standalone run has no source for them", DeckUse::kStandalone});
   c.push_back({"Currents2", replace_line(19, "2 Currents"),
                "deck line 19: OPTION Currents 2 is not supported: the time-varying MoorDyn-C profile "
                "current_profile_dynamic.txt [row: 2 Currents]"});
-  c.push_back({"DepthAndBathymetry", insert_after(19, "site.bty bathymetryFile"),
-               "deck line 20: OPTIONS WtrDpth and bathymetryFile are mutually exclusive"});
+  c.push_back({"WavesWithoutGravity", insert_after(19, "0 g\nairy 2.0 8.0 0.0 waves"),
+               "deck line 21: OPTION waves requires g > 0 (the dispersion relation)"});
   c.push_back({"WavesWithoutDepth", replace_line(19, "airy 2.0 8.0 0.0 waves"),
                "deck line 19: OPTION waves requires WtrDpth"});
   c.push_back({"DynamicSolverCount", replace_line(19, "dynamic_solver 1e-8 1e-14 30"),
@@ -353,9 +367,11 @@ std::vector<Case> cases() {
                "deck line 21: BODIES row needs 15 cols (ID Type X Y Z Roll Pitch Yaw Mass Vol C33 C44 C55 CdA Ca) plus "
                "optional Ixx Iyy Izz, or the 14 cols of a MoorDyn v2 row (ID Attachment X0 Y0 Z0 r0 p0 y0 Mass CG I "
                "Volume CdA Ca) (found 16) [row: 1 Rigid6 0 0 0 0 0 0 1e4 10 0 0 0 1 1 1e4]"});
-  c.push_back({"BodyCoupledPinned", with_section("BODIES", "1 CoupledPinned 0 0 -5 0 0 0 0 0 0 0 0 0"),
-               "deck line 21: BODIES attachment \"CoupledPinned\" is not supported (CoupledPinned bodies are rejected "
-               "by name) [row: 1 CoupledPinned 0 0 -5 0 0 0 0 0 0 0 0 0]"});
+  c.push_back({"BodyAttachment", with_section("BODIES", "1 Pinned 0 0 -5 0 0 0 0 0 0 0 0 0"),
+               "deck line 21: BODIES attachment \"Pinned\" is not supported in a MoorDyn v2 row (Free, Coupled, "
+               "Vessel, CoupledPinned) [row: 1 Pinned 0 0 -5 0 0 0 0 0 0 0 0 0]"});
+  c.push_back({"BodyCoupledPinnedNegativeVolume", with_section("BODIES", "1 CoupledPinned 0 0 -5 0 0 0 0 0 0 -1 0 0"),
+               "deck line 21: Coupled BODY 1 requires Mass, Ixx, Iyy, Izz, Vol, CdA, Ca >= 0"});
   c.push_back({"Rigid6WithoutInertia", with_section("BODIES", "1 Rigid6 0 0 0 0 0 0 1e4 10 0 0 0 1 1"),
                "deck line 21: Rigid6 BODY 1 requires Mass/Ixx/Iyy/Izz > 0 (a Rigid6 row needs the trailing Ixx Iyy "
                "Izz: 18 columns)"});

@@ -42,89 +42,135 @@ CheckReport check(const fs::path& path, DeckUse use) {
   return check_deck(path, settings);
 }
 
-// MoorDyn v2 decks that the deck reference rejects, and why (docs/deck_format.md lists them).
-const std::map<std::string, std::vector<std::string>>& rejected_moordyn_decks() {
-  static const std::map<std::string, std::vector<std::string>> decks = {
-      {"moordyn_decks/example/MHK_RM1_Floating/MHK_RM1_Floating_MoorDyn.dat",
-       {"deck line 4: unknown deck section \"LINE TYPES CHAIN STUDLESS 0.018M\" [row: ----------------------- "
-        "LINE TYPES Chain studless 0.018m --------------------]",
-        "deck line 40: unknown OPTION keyword \"outswitch\" [row: 0        outswitch - switch to disable MD.out "
-        "file, output channels can be found in the main FAST output file]"}},
-      {"moordyn_decks/tests/Mooring/BodiesAndRods.dat",
-       {"deck line 49: unknown OPTION keyword \"ICDfac\" [row: 3.0      ICDfac       - factor by which to scale "
-        "drag coefficients during dynamic relaxation IC gen]",
-        "deck line 41: LINE 5 section 1 (line type \"buoyancy\") is net-buoyant (dry mass <= displaced water "
-        "mass); give it EI > 0 (a finite-EI lazy-wave section)"}},
-      {"moordyn_decks/tests/Mooring/body_tests/pinnedBody.txt",
-       {"deck line 13: BODIES attachment \"CoupledPinned\" is not supported (CoupledPinned bodies are rejected by "
-        "name) [row: 1     CoupledPinned    0.00    0.00  -5.00   0.00   0.00   0.00   0.00        0.00        "
-        "0.000e+00  0.00     0.00  0.00]",
-        "deck line 29: OPTION rhoW value \"0.0\" must be > 0 and at most 1e5 kg/m^3 [row: 0.0     WtrDnsty     - "
-        "Water Density]"}},
-      {"moordyn_decks/tests/Mooring/body_tests/rotatingBody.txt",
-       {"deck line 5: LINE TYPES row needs 10 cols (TypeName Diam MassDenInAir EA BA/-zeta EI Cd_n Cd_t Ca_n Ca_t) "
-        "or 14 cols (with GAs GJ Irt Irn after EI) (found 11) [row: nylon      0.124      13.76    25152.0     "
-        "-0.4      0.0   0.0   1.0   0.0  1.6   0.05]",
-        "deck line 21: POINTS type \"CPLD\" is not supported (Fixed, Coupled, Vessel, Connect, Free, Body<N>, "
-        "Rod<N>A, Rod<N>B, Turbine<J>, T<J>) [row: 9         CPLD       2         0          5        0        0 "
-        "         0      0]",
-        "deck line 34: OPTION g value \"0\" must be > 0 and at most 1e3 m/s^2 [row: 0        g            - No "
-        "gravity]",
-        "deck line 39: unknown OPTION keyword \"ICDfac\" [row: 3.0      ICDfac       - factor by which to scale "
-        "drag coefficients during dynamic relaxation IC gen]"}},
-      {"moordyn_decks/tests/Mooring/lifting.txt",
-       {"deck line 16: LINE 1 section 1 (line type \"main\") is net-buoyant (dry mass <= displaced water mass); "
-        "give it EI > 0 (a finite-EI lazy-wave section)"}},
-      {"moordyn_decks/tests/Mooring/lowe_and_langley_2006/line.txt",
-       {"deck line 30: OPTION WaterKin 1 is not supported: MoorDyn-C WaveKin 1 sets the kinematics node by node "
-        "through the MoorDyn-C API, and a deck has no source for them [row: 1             WaveKin       The wave "
-        "kinematics are provided through the API (-)]"}},
-      {"moordyn_decks/tests/Mooring/pendulum.txt",
-       {"deck line 16: LINE 1 section 1 (line type \"main\") is net-buoyant (dry mass <= displaced water mass); "
-        "give it EI > 0 (a finite-EI lazy-wave section)"}},
-      {"moordyn_decks/tests/Mooring/polyester/visco.txt",
-       {"deck line 24: OPTION g value \"0\" must be > 0 and at most 1e3 m/s^2 [row: 0                g]",
-        "deck line 27: OPTION rhoW value \"0.0\" must be > 0 and at most 1e5 kg/m^3 [row: 0.0              "
-        "WtrDnsty]"}},
-      {"moordyn_decks/tests/Mooring/seafloor.txt",
-       {"deck line 16: LINE 1 section 1 (line type \"main\") is net-buoyant (dry mass <= displaced water mass); "
-        "give it EI > 0 (a finite-EI lazy-wave section)",
-        "deck line 23: OPTIONS WtrDpth and bathymetryFile are mutually exclusive",
-        "deck line 23: cannot open bathymetry file: <shared>/moordyn_decks/tests/Mooring/Mooring/3D_seafloor/"
-        "seafloor_profile_3d.txt"}},
-      {"moordyn_decks/tests/Mooring/time_schemes.txt",
-       {"deck line 19: malformed numeric OPTION value \"@DT@\" for dtM (write one plain number with a \".\" "
-        "decimal point) [row: @DT@          dtM           time step to use in mooring integration (s)]",
-        "deck line 16: LINE 1 section 1 (line type \"main\") is net-buoyant (dry mass <= displaced water mass); "
-        "give it EI > 0 (a finite-EI lazy-wave section)"}},
-      {"moordyn_decks/tests/Mooring/wavekin_7/wavekin_7.txt",
-       {"deck line 16: LINES Outputs flag \"U\" in \"pU\" is not supported (use p, t, r or -) [row: 1     chain2  "
-        "    1        2         410       82      pU]"}},
-  };
-  return decks;
-}
+// MoorDyn's test decks name their auxiliary files relative to the directory its test program
+// runs in (moordyn_decks/tests); the decks are checked from there, as MoorDyn reads them.
+class WorkingDirectory {
+ public:
+  explicit WorkingDirectory(const fs::path& path) : previous_(fs::current_path()) { fs::current_path(path); }
+  ~WorkingDirectory() { fs::current_path(previous_); }
+  WorkingDirectory(const WorkingDirectory&) = delete;
+  WorkingDirectory& operator=(const WorkingDirectory&) = delete;
 
-TEST(DeckSharedDecks, EveryDeckChecksCleanOrAsTheReferenceSays) {
+ private:
+  fs::path previous_;
+};
+
+const char* const kTemplate = "moordyn_decks/tests/Mooring/time_schemes.txt";
+
+TEST(DeckSharedDecks, EveryDeckChecksClean) {
   if (!fs::exists(shared_root() / "cabledyn_decks") || !fs::exists(shared_root() / "moordyn_decks"))
     GTEST_SKIP() << "shared decks not found under " << shared_root();
+  const WorkingDirectory moordyn_tests(shared_root() / "moordyn_decks/tests");
   const std::vector<fs::path> decks = shared_decks();
   std::size_t cabledyn = 0;
-  std::size_t rejected = 0;
   for (const fs::path& path : decks) {
     const std::string name = shared_name(path);
     const CheckReport report = check(path, DeckUse::kAny);
-    const auto expected = rejected_moordyn_decks().find(name);
-    if (expected == rejected_moordyn_decks().end()) {
-      EXPECT_TRUE(report.ok()) << name << ":\n" << ::testing::PrintToString(texts(report));
+    if (name == kTemplate) {
+      // Not a deck but MoorDyn's template: its placeholders are named (the next test fills them).
+      EXPECT_EQ(texts(report),
+                (std::vector<std::string>{"deck line 19: OPTION dtM value \"@DT@\" is a template placeholder; "
+                                          "substitute a value before reading the deck [row: @DT@          dtM"
+                                          "           time step to use in mooring integration (s)]"}));
     } else {
-      EXPECT_EQ(texts(report), expected->second) << name;
-      ++rejected;
+      EXPECT_TRUE(report.ok()) << name << ":\n" << ::testing::PrintToString(texts(report));
     }
     cabledyn += name.rfind("cabledyn_decks/", 0) == 0 ? 1 : 0;
   }
   EXPECT_GE(cabledyn, 58u);
-  EXPECT_GE(decks.size() - cabledyn, 22u);
-  EXPECT_EQ(rejected, rejected_moordyn_decks().size());
+  EXPECT_GE(decks.size() - cabledyn, 24u);
+}
+
+TEST(DeckSharedDecks, TheTimeSchemesTemplateChecksCleanWithItsPlaceholdersFilled) {
+  const fs::path path = shared_root() / kTemplate;
+  if (!fs::exists(path)) GTEST_SKIP() << "shared decks not found under " << shared_root();
+  // MoorDyn's tests/time_schemes.cpp fills @DT@ and @TSCHEME@ per scheme; its RK4 pair.
+  std::string text = test::read_text(path);
+  for (const auto& [placeholder, value] : {std::pair{"@DT@", "4.9E-4"}, std::pair{"@TSCHEME@", "RK4"}}) {
+    const std::size_t at = text.find(placeholder);
+    ASSERT_NE(at, std::string::npos) << placeholder;
+    text.replace(at, std::string(placeholder).size(), value);
+  }
+  const CheckReport report = check_deck_text(text, path.string());
+  EXPECT_TRUE(report.ok()) << ::testing::PrintToString(texts(report));
+  ASSERT_TRUE(report.deck);
+  EXPECT_EQ(*report.deck->options.dt_m.value, 4.9e-4);
+  EXPECT_EQ(*report.deck->options.t_scheme.value, "RK4");
+}
+
+// Each MoorDyn construct the original refuses reads the way MoorDyn v2 reads it
+// (docs/deck_format.md, "Superset of the original").
+TEST(DeckSharedDecks, MoorDynConstructsReadAsMoorDynReadsThem) {
+  const fs::path mooring = shared_root() / "moordyn_decks/tests/Mooring";
+  if (!fs::exists(mooring)) GTEST_SKIP() << "shared decks not found under " << shared_root();
+  const WorkingDirectory moordyn_tests(shared_root() / "moordyn_decks/tests");
+
+  const Deck mhk = read_deck(shared_root() / "moordyn_decks/example/MHK_RM1_Floating/MHK_RM1_Floating_MoorDyn.dat");
+  ASSERT_EQ(mhk.line_types.size(), 1u);  // under "LINE TYPES Chain studless 0.018m"
+  EXPECT_EQ(mhk.line_types[0].line, 7);
+  EXPECT_EQ(mhk.line_types[0].column_order, HydroColumnOrder::kMoorDyn);
+  EXPECT_EQ(mhk.line_types[0].ca_normal, 1.0);
+  EXPECT_EQ(*mhk.options.out_switch.value, 0.0);
+  EXPECT_EQ(mhk.lines.size(), 6u);
+
+  // The stale "EI Can Cat Cdn Cdt" header: MoorDyn v2 reads Cd Ca CdAx CaAx by position.
+  const Deck bodies = read_deck(mooring / "BodiesAndRods.dat");
+  const LineType& nylon = bodies.line_types.at(0);
+  EXPECT_EQ(nylon.column_order, HydroColumnOrder::kMoorDyn);
+  EXPECT_EQ(nylon.cd_normal, 1.0);
+  EXPECT_EQ(nylon.ca_normal, 0.0);
+  EXPECT_EQ(nylon.cd_tangential, 1.6);
+  EXPECT_EQ(nylon.ca_tangential, 0.05);
+  EXPECT_EQ(*bodies.options.cd_scale_ic.value, 3.0);  // ICDfac
+  const LineType* buoyancy = find_line_type(bodies, "buoyancy");
+  ASSERT_TRUE(buoyancy);
+  EXPECT_TRUE(is_net_buoyant(bodies, *buoyancy));  // 40 kg/m against 1025 pi 0.26^2/4 = 54.4 kg/m
+  EXPECT_FALSE(is_net_buoyant(bodies, nylon));
+
+  // 11 columns: Cd Ca CdAx CaAx Cl; point type CPLD; g 0.
+  const Deck rotating = read_deck(mooring / "body_tests/rotatingBody.txt");
+  const LineType& eleven = rotating.line_types.at(0);
+  EXPECT_EQ(eleven.cd_normal, 0.0);
+  EXPECT_EQ(eleven.ca_normal, 1.0);
+  EXPECT_EQ(eleven.cd_tangential, 0.0);
+  EXPECT_EQ(eleven.ca_tangential, 1.6);
+  ASSERT_TRUE(eleven.viv);
+  EXPECT_EQ(eleven.viv->lift_coefficient, 0.05);
+  EXPECT_EQ(eleven.viv->frequency_range, 0.08);
+  EXPECT_EQ(eleven.viv->frequency_centre, 0.18);
+  EXPECT_EQ(find_point(rotating, 9)->kind, PointKind::kCoupled);
+  EXPECT_EQ(find_point(rotating, 9)->type_as_written, "CPLD");
+  EXPECT_EQ(rotating.options.gravity.value, 0.0);
+  const Line* seven = find_line(rotating, 7);
+  ASSERT_TRUE(seven);
+  EXPECT_TRUE(seven->outputs.positions);  // "pT": our flags are case-insensitive
+  EXPECT_TRUE(seven->outputs.tensions);
+
+  const Deck pinned = read_deck(mooring / "body_tests/pinnedBody.txt");
+  EXPECT_EQ(pinned.bodies.at(0).kind, BodyKind::kCoupledPinned);
+  EXPECT_EQ(pinned.options.water_density.value, 0.0);
+
+  const Deck visco = read_deck(mooring / "polyester/visco.txt");
+  EXPECT_EQ(visco.options.gravity.value, 0.0);
+  EXPECT_EQ(visco.options.water_density.value, 0.0);
+
+  const Deck lowe = read_deck(mooring / "lowe_and_langley_2006/line.txt");
+  EXPECT_EQ(lowe.options.water_kin.value.kind, WaterKinSpec::Kind::kMoorDynC1);
+
+  const Deck wavekin = read_deck(mooring / "wavekin_7/wavekin_7.txt");
+  EXPECT_TRUE(wavekin.lines.at(0).outputs.positions);
+  EXPECT_EQ(wavekin.lines.at(0).outputs.moordyn_flags, "U");
+
+  for (const char* name : {"pendulum.txt", "lifting.txt"}) {
+    const Deck deck = read_deck(mooring / name);
+    EXPECT_TRUE(is_net_buoyant(deck, deck.line_types.at(0))) << name;  // 7.85398 <= 1000 pi 0.1^2/4
+  }
+
+  // SeafloorFile beside WtrDpth; its path is relative to the working directory.
+  const Deck seafloor = read_deck(mooring / "seafloor.txt");
+  ASSERT_TRUE(seafloor.options.bathymetry_file.value);
+  EXPECT_EQ(seafloor.options.bathymetry_file.value->resolved, "Mooring/3D_seafloor/seafloor_profile_3d.txt");
+  EXPECT_EQ(*seafloor.options.water_depth.value, 500.0);
 }
 
 TEST(DeckSharedDecks, StandaloneDriverAcceptsEveryStandaloneExample) {

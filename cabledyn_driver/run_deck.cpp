@@ -16,6 +16,7 @@
 #include "cabledyn_core/io/node_geometry.hpp"
 #include "cabledyn_core/io/output_files.hpp"
 #include "cabledyn_core/io/output_paths.hpp"
+#include "cabledyn_core/io/range_graph.hpp"
 #include "cabledyn_core/io/statics_json.hpp"
 #include "cabledyn_core/model/deck_to_spec.hpp"
 #include "cabledyn_core/model/model.hpp"
@@ -114,7 +115,7 @@ void report_initial_state(const model::Model& model, std::ostream& err) {
 void note_ignored_moordyn_options(const deck::Deck& deck, std::ostream& err) {
   static constexpr const char* kIgnored[] = {"tScheme", "dtIC", "TmaxIC", "CdScaleIC", "threshIC",
                                              "WriteLog", "dtOut", "CFL", "fileIC", "disableOutTime",
-                                             "ICgenDynamic"};
+                                             "ICgenDynamic", "OutSwitch"};
   for (const deck::OptionRecord& record : deck.options.records)
     for (const char* key : kIgnored)
       if (record.keyword == key)
@@ -122,6 +123,49 @@ void note_ignored_moordyn_options(const deck::Deck& deck, std::ostream& err) {
             << " is accepted and ignored (CableDyn starts from a Newton static equilibrium, "
                "integrates implicitly at dtM and writes one row per dtM)\n";
 }
+
+// The range graphs of the lines with the LINES Outputs flag r, sampled at every output time
+// t >= RangeStart and written when the run completes (docs/outputs.md).
+class RangeGraphs {
+ public:
+  RangeGraphs(const deck::Deck& deck, const model::Model& model) : range_start_(deck.options.range_start.value) {
+    const env::Environment& environment = model.spec().environment;
+    seabed_ = environment.has_seabed();
+    const std::vector<io::StaticProfileLine> profile = model::static_profile(model);
+    for (const deck::Line& row : deck.lines) {
+      if (!row.outputs.range_graph) continue;
+      for (const io::StaticProfileLine& line : profile)
+        if (line.line_id == row.id) graphs_.emplace_back(row.id, line.arc_length, seabed_);
+    }
+  }
+
+  void sample(const model::Model& model, double t) {
+    if (graphs_.empty() || t < range_start_ - 1e-9 * std::max(1.0, std::fabs(range_start_))) return;
+    const env::Environment& environment = model.spec().environment;
+    const std::vector<io::StaticProfileLine> profile = model::static_profile(model);
+    for (io::RangeGraph& graph : graphs_) {
+      for (const io::StaticProfileLine& line : profile) {
+        if (line.line_id != graph.line_id()) continue;
+        clearance_.assign(line.arc_length.size(), 0.0);
+        if (seabed_)
+          for (std::size_t i = 0; i < clearance_.size(); ++i)
+            clearance_[i] = line.positions[3 * i + 2] -
+                            environment.floor_at(line.positions[3 * i], line.positions[3 * i + 1]).z;
+        graph.add(t, {line.tension, line.curvature, line.bend_moment, line.declination, clearance_});
+      }
+    }
+  }
+
+  void write(const std::string& root) const {
+    for (const io::RangeGraph& graph : graphs_) io::write_range_graph(io::line_range_path(root, graph.line_id()), graph);
+  }
+
+ private:
+  double range_start_{0.0};
+  bool seabed_{false};
+  std::vector<io::RangeGraph> graphs_;
+  std::vector<double> clearance_;
+};
 
 int fail(std::ostream& err, int code) {
   err << kDriver << ": ended with exit code " << code << "\n";
@@ -190,12 +234,15 @@ int run_deck(const std::string& deck_path, const std::string& out_root, std::ost
       return fail(err, 2);
     }
     report_initial_state(*model, err);
+    RangeGraphs ranges(prepared.deck, *model);
 
     if (!dynamic) {
       io::TimeSeriesWriter table = io::open_main_output(out_root, route, channels);
       model::channel_values(*model, channels, values);
       table.write_row(0.0, values);
       write_static_files(out_root, *model);
+      ranges.sample(*model, 0.0);
+      ranges.write(out_root);
       out << kDriver << ": converged run written to " << io::main_output_path(out_root) << "\n";
       return 0;
     }
@@ -226,6 +273,7 @@ int run_deck(const std::string& deck_path, const std::string& out_root, std::ost
       }
       for (std::size_t k = 0; k < tension_files.size(); ++k)
         tension_files[k].write_row(t, model->lines()[tension_lines[k]].element_tension);
+      ranges.sample(*model, t);
     };
     write_rows(0.0);
     out << "Dynamic simulation: " << steps << " step(s), simulated duration " << io::format_f(t_max, 12, 3)
@@ -253,6 +301,7 @@ int run_deck(const std::string& deck_path, const std::string& out_root, std::ost
         ++next_report;
       }
     }
+    ranges.write(out_root);
     const dynamics::RecoveryStats stats = model->recovery_stats();
     if (stats.subdivided_intervals > 0)
       out << "Recovery audit: " << stats.subdivided_intervals << " interval(s) subdivided, deepest halving dt/"

@@ -117,3 +117,27 @@ if(EXISTS "${SHARED_DECKS}")
     ARGS sea dynamic_chain_waves.dat --at 0,0,-5 --times 0:2.5:10 --json
     STDOUT "\"columns\"|\"rows\": \\[\\[0.0, 1.0,")
 endif()
+
+# The range graph (LINES Outputs flag r) against its own recomputation from the .out rows of
+# the same run (range_graph_check.cpp): min/max exact, means to the printed digits.
+add_executable(range_graph_check range_graph_check.cpp)
+cabledyn_driver_test(driver.range_graph_run "${CMAKE_CURRENT_SOURCE_DIR}/decks" 0
+  ARGS range_graph_waves.dat ${RUN_DIR}/range_waves
+  FILE ${RUN_DIR}/range_waves.Line1.range.out
+  FILE_MATCH "^CableDyn range graph \\(line 1; 51 samples from t = 3.000 s to t = 8.000 s;")
+set_tests_properties(driver.range_graph_run PROPERTIES FIXTURES_SETUP range_waves)
+add_test(NAME driver.range_graph_matches_the_out_history
+  COMMAND range_graph_check ${RUN_DIR}/range_waves.out ${RUN_DIR}/range_waves.Line1.range.out 1 3.0 -50.0)
+set_tests_properties(driver.range_graph_matches_the_out_history PROPERTIES
+  FIXTURES_REQUIRED range_waves LABELS integration)
+
+# Every shared deck through `cabledyn check` (accepted, or the MoorDyn template named), and
+# through a run (it runs, or is refused by name, never a crash or an unnamed error).
+set(SHARED_ROOT "${PROJECT_SOURCE_DIR}/../shared")
+if(EXISTS "${SHARED_ROOT}/cabledyn_decks" AND EXISTS "${SHARED_ROOT}/moordyn_decks")
+  add_test(NAME driver.every_shared_deck_checks_and_runs_or_is_refused_by_name
+    COMMAND ${CMAKE_COMMAND} -DDRIVER=$<TARGET_FILE:cabledyn_driver> -DSHARED=${SHARED_ROOT}
+            -DRUN_DIR=${RUN_DIR}/shared -P "${CMAKE_CURRENT_SOURCE_DIR}/every_shared_deck.cmake")
+  set_tests_properties(driver.every_shared_deck_checks_and_runs_or_is_refused_by_name PROPERTIES
+    LABELS integration TIMEOUT 900)
+endif()

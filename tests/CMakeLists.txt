@@ -33,6 +33,11 @@ cabledyn_gtest_tier(cabledyn_allocation_tests unit
   "${CMAKE_CURRENT_SOURCE_DIR}/allocation/*_test.cpp")
 
 add_subdirectory(integration)
+# The parser fuzzer and the sanitized deck tests (tests/fuzz); off in the normal build.
+option(CABLEDYN_BUILD_FUZZERS "Build the deck parser fuzzer and the sanitized deck tests" OFF)
+if(CABLEDYN_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
 if(CABLEDYN_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
 endif()

@@ -116,8 +116,14 @@ TEST_F(DeckFiles, ReadDeckResolvesAndChecksAuxiliaryFiles) {
     read_deck(missing);
     FAIL() << "no error";
   } catch (const DeckError& error) {
+    // WtrDpth beside a bathymetry file is read (MoorDyn's SeafloorFile); the files are checked.
     EXPECT_EQ(std::string(error.what()),
-              "deck line 21: OPTIONS WtrDpth and bathymetryFile are mutually exclusive");
+              "deck line 20: cannot open motionFile: " + (dir_ / "data/none.txt").string());
+  }
+  {
+    const CheckReport report = check_deck(missing);
+    ASSERT_EQ(report.diagnostics.size(), 2u);
+    EXPECT_EQ(report.diagnostics[1].text(), "deck line 21: cannot open bathymetry file: " + (dir_ / "nope.bty").string());
   }
   ParseSettings no_files;
   no_files.check_files = false;

@@ -76,7 +76,8 @@ std::vector<Case> cases() {
   // LINE TYPES.
   c.push_back({"LineTypeColumns", replace_line(6, "chain 0.2 200.0 1.0e9 -1.0 0.0 1.2 0.4 1.0"),
                "deck line 6: LINE TYPES row needs 10 cols (TypeName Diam MassDenInAir EA BA/-zeta EI Cd_n Cd_t Ca_n "
-               "Ca_t) or 14 cols (with GAs GJ Irt Irn after EI) (found 9) [row: chain 0.2 200.0 1.0e9 -1.0 0.0 1.2 0.4 1.0]"});
+               "Ca_t), 14 cols (with GAs GJ Irt Irn after EI), or MoorDyn's 11 or 13 cols (Cd Ca CdAx CaAx then Cl "
+               "[dF cF]) (found 9) [row: chain 0.2 200.0 1.0e9 -1.0 0.0 1.2 0.4 1.0]"});
   c.push_back({"NegativeDrag", replace_line(6, "chain 0.2 200.0 1.0e9 -1.0 0.0 -1.2 0.4 1.0 0.0"),
                "deck line 6: column 7 value \"-1.2\" is a negative drag or added-mass coefficient [row: chain 0.2 200.0 "
                "1.0e9 -1.0 0.0 -1.2 0.4 1.0 0.0]"});
@@ -207,7 +208,7 @@ std::vector<Case> cases() {
   c.push_back({"FricDamp", replace_line(19, "200 FricDamp"),
                "deck line 19: OPTION FricDamp is not supported: CableDyn applies one regularised Coulomb friction set "
                "by frictionMu, frictionMuLateral and frictionMuAxial; remove the row [row: 200 FricDamp]"});
-  c.push_back({"WaveKin1Standalone", replace_line(19, "1 WaveKin"),
+  c.push_back({"WaveKin1Standalone", replace_line(19, "1 WaveKin\n0.1 dtM\n1.0 TMax"),
                "deck line 19: OPTION WaterKin 1 (MoorDyn-C WaveKin 1) needs a host that sets the wave kinematics node "
                "by node through its API; a standalone run has no source for them", DeckUse::kStandalone});
   c.push_back({"Currents2", replace_line(19, "2 Currents"),

@@ -115,7 +115,8 @@ TEST(DeckRecords, SectionHeadersAliasesAndClosers) {
       {"--- END ---", R::kCloser, SectionKind::kOptions},
       {"----- need this line -----", R::kCloser, SectionKind::kOptions},
       {"---- MoorDyn-C Input File ----", R::kCloser, SectionKind::kOptions},
-      {"--- LINE TYPES Chain studless ---", R::kUnknown, SectionKind::kOptions},
+      {"--- LINE TYPES Chain studless ---", R::kSection, SectionKind::kLineTypes},  // MoorDyn's description
+      {"--- CHAIN TYPES ---", R::kUnknown, SectionKind::kOptions},
   };
   for (const Expect& e : cases) {
     const HeaderMatch match = match_header(e.text);

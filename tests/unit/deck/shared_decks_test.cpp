@@ -78,7 +78,7 @@ TEST(DeckSharedDecks, EveryDeckChecksClean) {
     cabledyn += name.rfind("cabledyn_decks/", 0) == 0 ? 1 : 0;
   }
   EXPECT_GE(cabledyn, 58u);
-  EXPECT_GE(decks.size() - cabledyn, 24u);
+  EXPECT_GE(decks.size() - cabledyn, 22u);  // the QuasiStatic ZZP1 files are data, not decks
 }
 
 TEST(DeckSharedDecks, TheTimeSchemesTemplateChecksCleanWithItsPlaceholdersFilled) {

@@ -6,6 +6,7 @@
 // agree), the mean must agree with the mean of the printed values to their 8 significant
 // digits, clearance is pz minus the flat seabed elevation, and the title states the number of
 // samples and the first and last time. Exit 0 on agreement, 1 with a message otherwise.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -139,11 +140,14 @@ int main(int argc, char** argv) {
       if (exact && (min != s.min_text || max != s.max_text))
         fail(where + ": min/max " + min + "/" + max + ", the .out history gives " + s.min_text + "/" + s.max_text);
       const double scale = std::max({std::fabs(s.min), std::fabs(s.max), 1e-12});
-      if (!exact && (std::fabs(std::atof(min.c_str()) - s.min) > 1e-6 * scale ||
-                     std::fabs(std::atof(max.c_str()) - s.max) > 1e-6 * scale))
+      // Clearance is recomputed from pz printed with 8 significant digits: pz ~ the seabed
+      // depth carries a rounding of 5e-8 |seabed z|, which the difference keeps.
+      const double clearance_rounding = exact ? 0.0 : 1e-7 * std::fabs(seabed_z);
+      if (!exact && (std::fabs(std::atof(min.c_str()) - s.min) > 1e-6 * scale + clearance_rounding ||
+                     std::fabs(std::atof(max.c_str()) - s.max) > 1e-6 * scale + clearance_rounding))
         fail(where + ": min/max " + min + "/" + max + " differ from the .out history");
       // The .out values carry 8 significant digits: their mean agrees to about 1e-7 of the scale.
-      if (std::fabs(mean - expected_mean) > 1e-6 * scale)
+      if (std::fabs(mean - expected_mean) > 1e-6 * scale + clearance_rounding)
         fail(where + ": mean " + row.at(4 + 3 * q) + ", the .out history gives " + std::to_string(expected_mean));
       ++compared;
     }

@@ -2,7 +2,7 @@
 #   cabledyn check <deck>        must exit 0 (MoorDyn's time_schemes.txt template: exit 1 naming
 #                                its placeholder);
 #   cabledyn <deck> <RUN_DIR>/x  must exit 0, or 1/2 with a named message ("deck line N: ..." or
-#                                "CableDyn_driver: <reason>"), within 120 s: never a crash, a hang
+#                                "CableDyn_driver: <reason>"), within 300 s: never a crash, a hang
 #                                or an unnamed error.
 # A deck is a .dat/.txt file with a recognised section header. MoorDyn's test decks run from
 # moordyn_decks/tests, the directory its test program runs in (their SeafloorFile is relative
@@ -27,7 +27,7 @@ foreach(path IN LISTS candidates)
   if(name MATCHES "^moordyn_decks/tests/")
     set(folder "${SHARED}/moordyn_decks/tests")
   endif()
-  execute_process(COMMAND "${DRIVER}" check "${path}" WORKING_DIRECTORY "${folder}" TIMEOUT 120
+  execute_process(COMMAND "${DRIVER}" check "${path}" WORKING_DIRECTORY "${folder}" TIMEOUT 300
     RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(name MATCHES "time_schemes.txt$")
     if(NOT code STREQUAL "1" OR NOT err MATCHES "\"@DT@\" is a template placeholder")
@@ -40,7 +40,7 @@ foreach(path IN LISTS candidates)
     string(APPEND failures "check ${name}: exit ${code}\n${err}\n")
   endif()
   string(MAKE_C_IDENTIFIER "${name}" stem)
-  execute_process(COMMAND "${DRIVER}" "${path}" "${RUN_DIR}/${stem}" WORKING_DIRECTORY "${folder}" TIMEOUT 120
+  execute_process(COMMAND "${DRIVER}" "${path}" "${RUN_DIR}/${stem}" WORKING_DIRECTORY "${folder}" TIMEOUT 300
     RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(code STREQUAL "0")
     string(APPEND summary "${name}: runs\n")

@@ -1,6 +1,7 @@
 #include "cabledyn_core/line/hermite_line.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -73,6 +74,8 @@ HermiteLine::HermiteLine(std::string name, const std::vector<HermiteSection>& se
     }
   }
   contact_k_.assign(node_count(), 0.0);
+  contact_c_.assign(node_count(), 0.0);
+  for (const HermiteElementData& element : elements_) element_mass_.push_back(hermite_element_mass(element.params));
   if (environment_.has_seabed()) {
     for (int i = 0; i < node_count(); ++i) {
       const bool left = i > 0, right = i < element_count();
@@ -81,6 +84,7 @@ HermiteLine::HermiteLine(std::string name, const std::vector<HermiteSection>& se
           left ? elements_[i - 1].params.unstretched_length : 0.0,
           right ? elements_[i].diameter : 0.0,
           right ? elements_[i].params.unstretched_length : 0.0);
+      contact_c_[i] = contact_k_[i] * environment_.seabed_damping / environment_.seabed_stiffness;
     }
   }
 }
@@ -161,6 +165,51 @@ void HermiteLine::evaluate_static(const Eigen::VectorXd& q, const HermiteStaticO
   if (options.nodal_loads) residual -= *options.nodal_loads;
 }
 
+void HermiteLine::evaluate_dynamic(const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                   const HermiteStaticOptions& options,
+                                   Eigen::Ref<Eigen::VectorXd> force, math::BandMatrix* tangent,
+                                   std::span<const int> dof_map, const TangentWeights& weights) const {
+  force.setZero();
+  std::array<int, 12> dofs{};
+  Mat12 block;
+  for (int e = 0; e < element_count(); ++e) {
+    const HermiteElementData& element = elements_[e];
+    const HermiteElementForces forces = evaluate_hermite_element(
+        scaled(element.params, options.bending_factor), element_dofs(q, e), element_dofs(v, e));
+    const Eigen::Vector3d weight(0.0, 0.0, -options.load_factor * element.submerged_weight);
+    force.segment<12>(6 * e) +=
+        forces.internal_force - hermite_uniform_load(element.params.unstretched_length, weight);
+    if (tangent) {
+      for (int k = 0; k < 12; ++k) dofs[k] = dof_map[6 * e + k];
+      block = weights.stiffness * forces.stiffness + weights.damping * forces.damping;
+      tangent->add_block(block, dofs);
+    }
+  }
+  if (environment_.has_seabed()) {
+    std::array<int, 3> node_dofs{};
+    for (int i = 0; i < node_count(); ++i) {
+      const Eigen::Vector3d x = q.segment<3>(6 * i);
+      const load::SurfaceContact contact = load::evaluate_surface_contact(
+          options.load_factor * contact_k_[i], contact_c_[i], environment_.floor_at(x.x(), x.y()), x,
+          v.segment<3>(6 * i));
+      if (!contact.active) continue;
+      force.segment<3>(6 * i) -= contact.force;
+      if (tangent) {
+        for (int k = 0; k < 3; ++k) node_dofs[k] = dof_map[6 * i + k];
+        const Eigen::Matrix3d contact_block =
+            -(weights.stiffness * contact.d_force_dq + weights.damping * contact.d_force_dv);
+        tangent->add_block(contact_block, node_dofs);
+      }
+    }
+  }
+  if (options.nodal_loads) force -= *options.nodal_loads;
+}
+
+void HermiteLine::multiply_mass(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> out) const {
+  out.setZero();
+  for (int e = 0; e < element_count(); ++e) out.segment<12>(6 * e) += element_mass_[e] * x.segment<12>(6 * e);
+}
+
 double HermiteLine::static_energy(const Eigen::VectorXd& q, const HermiteStaticOptions& options) const {
   double energy = 0.0;
   for (int e = 0; e < element_count(); ++e) {
@@ -185,7 +234,7 @@ void HermiteLine::assemble_mass(math::BandMatrix& mass, std::span<const int> dof
   std::array<int, 12> dofs{};
   for (int e = 0; e < element_count(); ++e) {
     for (int k = 0; k < 12; ++k) dofs[k] = dof_map[6 * e + k];
-    mass.add_block(hermite_element_mass(elements_[e].params), dofs);
+    mass.add_block(element_mass_[e], dofs);
   }
 }
 

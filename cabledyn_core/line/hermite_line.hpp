@@ -93,6 +93,23 @@ class HermiteLine {
                        Eigen::Ref<Eigen::VectorXd> residual, math::BandMatrix* tangent,
                        std::span<const int> dof_map) const;
 
+  /// Dynamic force r = f_int(q, v) - f_ext(q, v) of every DOF (6 n): the element elastic and
+  /// damping forces, the consistent submerged self-weight, the seabed contact with its damping
+  /// on the nodal positions, and the prescribed nodal loads (hydrodynamic loads are not part of
+  /// this path yet). Optionally the tangent weights.stiffness K_q + weights.damping K_v through
+  /// dof_map (tangent is not zeroed: the caller adds its mass term first). element_axial_force,
+  /// if not empty, gets each element's mean axial force including damping (N).
+  void evaluate_dynamic(const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                        const HermiteStaticOptions& options, Eigen::Ref<Eigen::VectorXd> force,
+                        math::BandMatrix* tangent, std::span<const int> dof_map,
+                        const TangentWeights& weights) const;
+
+  /// The consistent mass of element e (computed once, at meshing).
+  const Mat12& element_mass(int e) const { return element_mass_[e]; }
+
+  /// M x for the structural consistent mass (6 n), element by element.
+  void multiply_mass(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> out) const;
+
   /// Potential energy of the static problem: strain energy plus the seabed penalty potential
   /// minus the work of the constant loads, scaled as evaluate_static() scales them.
   double static_energy(const Eigen::VectorXd& q, const HermiteStaticOptions& options) const;
@@ -115,6 +132,8 @@ class HermiteLine {
   std::vector<HermiteElementData> elements_;
   std::vector<double> node_arc_length_;
   std::vector<double> contact_k_;
+  std::vector<double> contact_c_;
+  std::vector<Mat12> element_mass_;
   double total_length_{0.0};
 };
 

@@ -1,0 +1,349 @@
+#include "cabledyn_core/dynamics/hermite_line_stepper.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "cabledyn_core/base/errors.hpp"
+
+namespace cabledyn::dynamics {
+namespace {
+
+// Subdivision triggers of a converged Hermite step (spec "Adaptive step subdivision").
+constexpr double kChordChangeLimit = 0.20;      // of the element's unstretched length
+constexpr double kTangentTurnLimitDeg = 15.0;
+constexpr double kSmallestTangent = 0.01;       // |m| below: a singular parametrisation
+
+std::vector<int> end_positions(const line::HermiteLine& line) {
+  const int last = line.node_count() - 1;
+  return {0, 1, 2, 6 * last, 6 * last + 1, 6 * last + 2};
+}
+
+}  // namespace
+
+EndMotion quintic_motion(const EndMotion& start, const EndMotion& end, double T, double tau) {
+  // p(s) on s = tau / T in [0, 1] with p, p', p'' matched at both ends (derivatives in tau).
+  const double s = tau / T, s2 = s * s, s3 = s2 * s, s4 = s3 * s, s5 = s4 * s;
+  const double h0 = 1 - 10 * s3 + 15 * s4 - 6 * s5, h1 = s - 6 * s3 + 8 * s4 - 3 * s5;
+  const double h2 = 0.5 * (s2 - 3 * s3 + 3 * s4 - s5), h3 = 10 * s3 - 15 * s4 + 6 * s5;
+  const double h4 = -4 * s3 + 7 * s4 - 3 * s5, h5 = 0.5 * (s3 - 2 * s4 + s5);
+  const double d0 = -30 * s2 + 60 * s3 - 30 * s4, d1 = 1 - 18 * s2 + 32 * s3 - 15 * s4;
+  const double d2 = 0.5 * (2 * s - 9 * s2 + 12 * s3 - 5 * s4), d3 = 30 * s2 - 60 * s3 + 30 * s4;
+  const double d4 = -12 * s2 + 28 * s3 - 15 * s4, d5 = 0.5 * (3 * s2 - 8 * s3 + 5 * s4);
+  const double e0 = -60 * s + 180 * s2 - 120 * s3, e1 = -36 * s + 96 * s2 - 60 * s3;
+  const double e2 = 0.5 * (2 - 18 * s + 36 * s2 - 20 * s3), e3 = 60 * s - 180 * s2 + 120 * s3;
+  const double e4 = -24 * s + 84 * s2 - 60 * s3, e5 = 0.5 * (6 * s - 24 * s2 + 20 * s3);
+  EndMotion out;
+  out.position = h0 * start.position + T * h1 * start.velocity + T * T * h2 * start.acceleration +
+                 h3 * end.position + T * h4 * end.velocity + T * T * h5 * end.acceleration;
+  out.velocity = (d0 * start.position + T * d1 * start.velocity + T * T * d2 * start.acceleration +
+                  d3 * end.position + T * d4 * end.velocity + T * T * d5 * end.acceleration) / T;
+  out.acceleration = (e0 * start.position + T * e1 * start.velocity + T * T * e2 * start.acceleration +
+                      e3 * end.position + T * e4 * end.velocity + T * T * e5 * end.acceleration) / (T * T);
+  return out;
+}
+
+HermiteLineStepper::HermiteLineStepper(const line::HermiteLine& line, GeneralisedAlpha scheme,
+                                       HermiteStepperSettings settings)
+    : line_(line),
+      scheme_(scheme),
+      settings_(settings),
+      map_(line.dof_map_without(end_positions(line))),
+      free_(line.dof_count() - 6),
+      tangent_(std::max(free_, 1), std::max(line.bandwidth(map_), 1), std::max(line.bandwidth(map_), 1)),
+      lu_(std::max(free_, 1), std::max(line.bandwidth(map_), 1), std::max(line.bandwidth(map_), 1)) {
+  if (settings_.max_substeps < 4 || settings_.max_substeps > 65536)
+    throw InputError(line.name(), "recovery_max_substeps", "must be 4 to 65536",
+                     std::to_string(settings_.max_substeps));
+  const int n = line.dof_count();
+  for (Eigen::VectorXd* v : {&g_, &inertia_, &mixed_a_, &trial_q_, &a_work_, &v_work_, &force_work_})
+    v->setZero(n);
+  g_free_.setZero(free_);
+  correction_.setZero(free_);
+  tributary_.assign(line.node_count(), 0.0);
+  const auto& elements = line.elements();
+  for (int e = 0; e < line.element_count(); ++e) {
+    tributary_[e] += 0.5 * elements[e].params.unstretched_length;
+    tributary_[e + 1] += 0.5 * elements[e].params.unstretched_length;
+  }
+}
+
+void HermiteLineStepper::set_ends(HermiteLineState& state, const EndMotions& ends) const {
+  const int last = 6 * (line_.node_count() - 1);
+  state.q.segment<3>(0) = ends.a.position;
+  state.v.segment<3>(0) = ends.a.velocity;
+  state.a.segment<3>(0) = ends.a.acceleration;
+  state.q.segment<3>(last) = ends.b.position;
+  state.v.segment<3>(last) = ends.b.velocity;
+  state.a.segment<3>(last) = ends.b.acceleration;
+}
+
+void HermiteLineStepper::initialize(HermiteLineState& state, const EndMotions& ends, double t) {
+  (void)t;  // no time-dependent loads on this path yet
+  const int n = line_.dof_count();
+  if (state.q.size() != n) throw InputError(line_.name(), "state", "has the wrong size", std::to_string(state.q.size()));
+  if (state.v.size() != n) state.v.setZero(n);
+  state.a.setZero(n);
+  state.force.setZero(n);
+  set_ends(state, ends);
+  line_.evaluate_dynamic(state.q, state.v, load_options_, state.force, nullptr, map_, {});
+  // M_ff a_f = -(r_f + M_fp a_p): the free accelerations balance the forces at t.
+  mixed_a_ = state.a;
+  line_.multiply_mass(mixed_a_, inertia_);
+  for (int i = 0; i < n; ++i)
+    if (map_[i] >= 0) g_free_[map_[i]] = -(state.force[i] + inertia_[i]);
+  line_.assemble_mass(tangent_, map_);
+  factored_dt_ = 0.0;  // the factors below are the mass matrix's, not a step tangent's
+  if (!lu_.factorize(tangent_).ok)
+    throw ConvergenceError(line_.name(), "initial acceleration", "the mass matrix is singular", "");
+  lu_.solve_in_place(g_free_);
+  for (int i = 0; i < n; ++i)
+    if (map_[i] >= 0) state.a[i] = g_free_[map_[i]];
+}
+
+double HermiteLineStepper::force_scale(const HermiteLineState& committed, const Eigen::VectorXd& inertia) const {
+  double scale = 1.0, stiffest = 0.0, reference = 0.0;
+  for (const auto& element : line_.elements()) {
+    scale = std::max(scale, std::abs(element.submerged_weight) * element.params.unstretched_length);
+    stiffest = std::max(stiffest, element.params.axial_stiffness / element.params.unstretched_length);
+    reference = std::max(reference, element.params.unstretched_length);
+  }
+  for (int i = 0; i < line_.dof_count(); ++i) {
+    if (map_[i] < 0 || (i % 6) >= 3) continue;
+    scale = std::max({scale, std::abs(inertia[i]), std::abs(committed.force[i])});
+    reference = std::max(reference, std::abs(committed.q[i]));
+  }
+  const double tolerance = settings_.newton.relative_tolerance;
+  return std::max(scale, 16.0 * std::numeric_limits<double>::epsilon() * stiffest * reference / tolerance);
+}
+
+double HermiteLineStepper::residual_norm(const Eigen::VectorXd& residual, double scale) const {
+  double norm = 0.0;
+  for (int i = 0; i < line_.dof_count(); ++i) {
+    if (map_[i] < 0) continue;
+    const double dof_scale = (i % 6) >= 3 ? scale * tributary_[i / 6] : scale;
+    norm = std::max(norm, std::abs(residual[i]) / dof_scale);
+  }
+  return norm;
+}
+
+StepOutcome HermiteLineStepper::attempt(const HermiteLineState& committed, double t, double dt,
+                                        const EndMotions& ends_next, bool constant_acceleration,
+                                        HermiteLineState& next) {
+  (void)t;
+  const GeneralisedAlpha& s = scheme_;
+  const int n = line_.dof_count();
+  StepOutcome outcome;
+  // Predictor: constant acceleration q + dt v + dt^2/2 a, or Newmark (acceleration guess 0).
+  const double a_weight = constant_acceleration ? 0.5 : 0.5 - s.beta;
+  next.q = committed.q + dt * committed.v + (dt * dt * a_weight) * committed.a;
+  next.v = committed.v;
+  next.a = committed.a;
+  set_ends(next, ends_next);
+  const line::TangentWeights weights{0.0, s.stiffness_weight(), s.damping_weight(dt)};
+  const double mass_weight = s.mass_weight(dt);
+
+  // G(q) at the current next.q: the free part of the Newmark kinematics, the blended forces.
+  auto evaluate = [&](Eigen::VectorXd& q_next, bool with_tangent) {
+    for (int i = 0; i < n; ++i) {
+      if (map_[i] < 0) continue;
+      next.a[i] = (q_next[i] - committed.q[i]) / (s.beta * dt * dt) - committed.v[i] / (s.beta * dt) -
+                  (0.5 / s.beta - 1.0) * committed.a[i];
+      next.v[i] = committed.v[i] + dt * ((1.0 - s.gamma) * committed.a[i] + s.gamma * next.a[i]);
+    }
+    if (with_tangent) {
+      tangent_.zero();
+      std::array<int, 12> dofs{};
+      line::Mat12 block;
+      for (int e = 0; e < line_.element_count(); ++e) {
+        for (int k = 0; k < 12; ++k) dofs[k] = map_[6 * e + k];
+        // The structural mass is configuration-independent: assembled with its weight here.
+        block = mass_weight * line_.element_mass(e);
+        tangent_.add_block(block, dofs);
+      }
+    }
+    if (settings_.force_blend) {
+      line_.evaluate_dynamic(q_next, next.v, load_options_, next.force, with_tangent ? &tangent_ : nullptr,
+                             map_, weights);
+      g_ = (1.0 - s.alpha_f) * next.force + s.alpha_f * committed.force;
+    } else {
+      trial_q_ = (1.0 - s.alpha_f) * q_next + s.alpha_f * committed.q;
+      v_work_ = (1.0 - s.alpha_f) * next.v + s.alpha_f * committed.v;
+      // K at the blended state times d(q_alpha)/dq = 1 - alpha_f: the same weights.
+      line_.evaluate_dynamic(trial_q_, v_work_, load_options_, force_work_, with_tangent ? &tangent_ : nullptr,
+                             map_, weights);
+      g_ = force_work_;
+    }
+    mixed_a_ = (1.0 - s.alpha_m) * next.a + s.alpha_m * committed.a;
+    line_.multiply_mass(mixed_a_, inertia_);
+    g_ += inertia_;
+  };
+
+  evaluate(next.q, true);
+  outcome.force_scale = force_scale(committed, inertia_);
+  double norm = residual_norm(g_, outcome.force_scale);
+  auto converged = [&](double value) {
+    if (value <= settings_.newton.relative_tolerance) return true;
+    for (int i = 0; i < n; ++i)
+      if (map_[i] >= 0 && std::abs(g_[i]) > settings_.newton.absolute_tolerance) return false;
+    return true;
+  };
+  bool factored = false;
+  for (outcome.iterations = 0; outcome.iterations < settings_.newton.max_iterations; ++outcome.iterations) {
+    if (converged(norm)) {
+      // One correction beyond the tolerance with the last factorisation (spec: r_n enters
+      // every later step, so a loose tolerance must not bias the response).
+      // Without a factorisation of this step (the predictor already within tolerance), the
+      // previous step's factors serve if they were built for the same dt.
+      if (factored || (factored_dt_ == dt && lu_.factorized())) {
+        for (int i = 0; i < n; ++i)
+          if (map_[i] >= 0) g_free_[map_[i]] = g_[i];
+        lu_.solve_in_place(g_free_);
+        for (int i = 0; i < n; ++i)
+          if (map_[i] >= 0) next.q[i] -= g_free_[map_[i]];
+        evaluate(next.q, false);
+        norm = residual_norm(g_, outcome.force_scale);
+      }
+      outcome.converged = true;
+      outcome.residual_norm = norm;
+      return outcome;
+    }
+    if (!lu_.factorize(tangent_).ok) {
+      factored_dt_ = 0.0;
+      break;
+    }
+    factored = true;
+    factored_dt_ = dt;
+    for (int i = 0; i < n; ++i)
+      if (map_[i] >= 0) g_free_[map_[i]] = g_[i];
+    correction_ = g_free_;
+    lu_.solve_in_place(correction_);
+    // Backtracking: halve the step until the residual decreases.
+    a_work_ = next.q;  // the iterate the search starts from
+    double step = 1.0;
+    bool accepted = false;
+    for (int backtrack = 0; backtrack <= settings_.newton.max_backtracks; ++backtrack) {
+      for (int i = 0; i < n; ++i)
+        if (map_[i] >= 0) next.q[i] = a_work_[i] - step * correction_[map_[i]];
+      evaluate(next.q, true);
+      const double trial = residual_norm(g_, outcome.force_scale);
+      if (std::isfinite(trial) && trial < norm) {
+        norm = trial;
+        accepted = true;
+        break;
+      }
+      step *= 0.5;
+    }
+    if (!accepted) break;
+  }
+  outcome.residual_norm = norm;
+  outcome.converged = false;
+  return outcome;
+}
+
+StepOutcome HermiteLineStepper::step(const HermiteLineState& committed, double t, double dt,
+                                     const EndMotions& ends_next, HermiteLineState& next) {
+  require_positive(dt, line_.name(), "time step");
+  // The constant-acceleration predictor when the committed acceleration balances the committed
+  // force over the translational free DOFs, ||M a_n + r_n|| <= 1/2 ||M a_n|| (force blend only).
+  bool constant_acceleration = false;
+  if (settings_.force_blend) {
+    line_.multiply_mass(committed.a, inertia_);
+    double unbalanced = 0.0, inertial = 0.0;
+    for (int i = 0; i < line_.dof_count(); ++i) {
+      if (map_[i] < 0 || (i % 6) >= 3) continue;
+      unbalanced += (inertia_[i] + committed.force[i]) * (inertia_[i] + committed.force[i]);
+      inertial += inertia_[i] * inertia_[i];
+    }
+    constant_acceleration = unbalanced <= 0.25 * inertial;
+  }
+  if (constant_acceleration) {
+    const StepOutcome outcome = attempt(committed, t, dt, ends_next, true, next);
+    if (outcome.converged) return outcome;
+    StepOutcome retry = attempt(committed, t, dt, ends_next, false, next);
+    retry.iterations += outcome.iterations;
+    return retry;
+  }
+  return attempt(committed, t, dt, ends_next, false, next);
+}
+
+bool HermiteLineStepper::needs_subdivision(const HermiteLineState& from, const HermiteLineState& to) const {
+  const double cos_limit = std::cos(kTangentTurnLimitDeg * 3.14159265358979323846 / 180.0);
+  for (int e = 0; e < line_.element_count(); ++e) {
+    const Eigen::Vector3d chord_from = from.q.segment<3>(6 * e + 6) - from.q.segment<3>(6 * e);
+    const Eigen::Vector3d chord_to = to.q.segment<3>(6 * e + 6) - to.q.segment<3>(6 * e);
+    if ((chord_to - chord_from).norm() > kChordChangeLimit * line_.elements()[e].params.unstretched_length)
+      return true;
+  }
+  for (int i = 0; i < line_.node_count(); ++i) {
+    const Eigen::Vector3d m_from = from.q.segment<3>(6 * i + 3), m_to = to.q.segment<3>(6 * i + 3);
+    if (m_to.norm() < kSmallestTangent) return true;
+    if (m_from.dot(m_to) < cos_limit * m_from.norm() * m_to.norm()) return true;
+  }
+  return false;
+}
+
+HermiteAdvanceReport HermiteLineStepper::advance(HermiteLineState& state, double t, double dt,
+                                                 const EndMotions& ends_start, const EndMotions& ends_next) {
+  HermiteAdvanceReport report;
+  HermiteLineState next = state;
+  StepOutcome outcome = step(state, t, dt, ends_next, next);
+  report.iterations = outcome.iterations;
+  report.residual_norm = outcome.residual_norm;
+  if (outcome.converged && !needs_subdivision(state, next)) {
+    state = next;
+    report.converged = true;
+    return report;
+  }
+  // Re-advance the interval from its start as n substeps with the ends on one quintic.
+  for (int n = 4; n <= settings_.max_substeps; n *= 4) {
+    HermiteLineState current = state, trial = state;
+    const double h = dt / n;
+    bool completed = true;
+    for (int k = 0; k < n && completed; ++k) {
+      EndMotions ends{quintic_motion(ends_start.a, ends_next.a, dt, (k + 1) * h),
+                      quintic_motion(ends_start.b, ends_next.b, dt, (k + 1) * h)};
+      if (k + 1 == n) ends = ends_next;  // land exactly on the targets
+      outcome = step(current, t + k * h, h, ends, trial);
+      report.iterations += outcome.iterations;
+      report.residual_norm = outcome.residual_norm;
+      completed = outcome.converged && !needs_subdivision(current, trial);
+      if (completed) std::swap(current, trial);
+    }
+    if (completed) {
+      state = current;
+      report.converged = true;
+      report.substeps = n;
+      ++subdivided_intervals_;
+      largest_subdivision_ = std::max(largest_subdivision_, n);
+      return report;
+    }
+  }
+  return report;
+}
+
+Eigen::Matrix<double, 6, 1> HermiteLineStepper::end_forces(const HermiteLineState& state) const {
+  const int last = 6 * (line_.node_count() - 1);
+  Eigen::Matrix<double, 6, 1> out;
+  out << -state.force.segment<3>(0), -state.force.segment<3>(last);
+  return out;
+}
+
+Eigen::Matrix<double, 6, 1> HermiteLineStepper::end_reactions(const HermiteLineState& state) const {
+  Eigen::VectorXd inertia(line_.dof_count());
+  line_.multiply_mass(state.a, inertia);
+  const int last = 6 * (line_.node_count() - 1);
+  Eigen::Matrix<double, 6, 1> out;
+  out << -(state.force.segment<3>(0) + inertia.segment<3>(0)),
+      -(state.force.segment<3>(last) + inertia.segment<3>(last));
+  return out;
+}
+
+double HermiteLineStepper::kinetic_energy(const HermiteLineState& state) const {
+  Eigen::VectorXd momentum(line_.dof_count());
+  line_.multiply_mass(state.v, momentum);
+  return 0.5 * state.v.dot(momentum);
+}
+
+}  // namespace cabledyn::dynamics

@@ -1,0 +1,108 @@
+// Implicit generalised-alpha stepping of one bending cable (EI > 0) with both end positions
+// prescribed (pinned ends). spec: "Time integration" (the force-blended form, alpha_force_blend
+// True by default; the constant-acceleration predictor under the balance test, else Newmark, a
+// failed constant-acceleration attempt re-solved from Newmark; the backtracking line search;
+// the frozen force scale and the per-DOF norm; the accepted state one Newton correction beyond
+// the tolerance), "Adaptive step subdivision" (n = 4, 16, ... substeps with the quintic
+// prescribed trajectory, its chord, turn and |m| triggers).
+//
+// Not yet on this path: hydrodynamic loads, modified Newton and factor reuse, end connections
+// other than pinned (docs/theory_hermite_cable.md).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "cabledyn_core/dynamics/generalised_alpha.hpp"
+#include "cabledyn_core/dynamics/tension_line_stepper.hpp"
+#include "cabledyn_core/line/hermite_line.hpp"
+#include "cabledyn_core/math/band_lu.hpp"
+#include "cabledyn_core/math/band_matrix.hpp"
+
+namespace cabledyn::dynamics {
+
+/// The committed state of a bending cable: q, v, a (6 n each) and the converged force
+/// r_n = f_int - f_ext at that state, which the force blend reuses in the next step.
+struct HermiteLineState {
+  Eigen::VectorXd q, v, a, force;
+};
+
+struct HermiteStepperSettings {
+  NewtonSettings newton;          ///< dynamic_solver: tolerances, iterations, backtracks
+  bool force_blend{true};         ///< alpha_force_blend
+  int max_substeps{1024};         ///< recovery_max_substeps (4 .. 65536)
+};
+
+/// The quintic (C^2) trajectory through position, velocity and acceleration at both ends of an
+/// interval of length T, evaluated at tau in [0, T]: the prescribed motion inside a subdivided
+/// interval (spec "Adaptive step subdivision").
+EndMotion quintic_motion(const EndMotion& start, const EndMotion& end, double T, double tau);
+
+/// What a step with subdivision did.
+struct HermiteAdvanceReport {
+  bool converged{false};
+  int iterations{0};    ///< Newton iterations over all attempts
+  int substeps{1};      ///< the subdivision that completed the interval (1: none)
+  double residual_norm{0.0};
+};
+
+class HermiteLineStepper {
+ public:
+  HermiteLineStepper(const line::HermiteLine& line, GeneralisedAlpha scheme,
+                     HermiteStepperSettings settings);
+
+  /// Sets the end nodes to the prescribed motion, evaluates the force and solves the initial
+  /// acceleration M_ff a_f = -(r_f + M_fp a_p) at time t.
+  void initialize(HermiteLineState& state, const EndMotions& ends, double t);
+
+  /// One attempt at t -> t + dt with the ends at their t + dt motion. Writes the last iterate
+  /// into next. No allocation.
+  StepOutcome step(const HermiteLineState& committed, double t, double dt,
+                   const EndMotions& ends_next, HermiteLineState& next);
+
+  /// The step with adaptive subdivision: a failed step, or one that changes an element chord
+  /// by more than 20 % of its length, turns a nodal tangent by more than 15 deg or shrinks |m|
+  /// below 0.01, is re-advanced as n = 4, 16, ... substeps up to max_substeps with the ends on
+  /// the quintic trajectory. state is replaced only by a completed interval.
+  HermiteAdvanceReport advance(HermiteLineState& state, double t, double dt,
+                               const EndMotions& ends_start, const EndMotions& ends_next);
+
+  /// The force the line exerts on its two end supports, -(M a + r) at the end position DOFs
+  /// (with inertia), [A; B], N.
+  Eigen::Matrix<double, 6, 1> end_reactions(const HermiteLineState& state) const;
+  /// The line-end forces without the end nodes' inertia: -r at the end position DOFs.
+  Eigen::Matrix<double, 6, 1> end_forces(const HermiteLineState& state) const;
+
+  /// Kinetic energy 1/2 v^T M v (J).
+  double kinetic_energy(const HermiteLineState& state) const;
+
+  const line::HermiteLine& line() const noexcept { return line_; }
+  long subdivided_intervals() const noexcept { return subdivided_intervals_; }
+  int largest_subdivision() const noexcept { return largest_subdivision_; }
+
+ private:
+  void set_ends(HermiteLineState& state, const EndMotions& ends) const;
+  double force_scale(const HermiteLineState& committed, const Eigen::VectorXd& inertia) const;
+  double residual_norm(const Eigen::VectorXd& residual, double scale) const;
+  bool needs_subdivision(const HermiteLineState& from, const HermiteLineState& to) const;
+  StepOutcome attempt(const HermiteLineState& committed, double t, double dt,
+                      const EndMotions& ends_next, bool constant_acceleration, HermiteLineState& next);
+
+  const line::HermiteLine& line_;
+  GeneralisedAlpha scheme_;
+  HermiteStepperSettings settings_;
+  std::vector<int> map_;                // free DOFs (end positions -1)
+  std::vector<double> tributary_;       // per node, m
+  int free_{0};
+  math::BandMatrix tangent_;
+  math::BandLu lu_;
+  Eigen::VectorXd g_, g_free_, correction_, inertia_, mixed_a_, trial_q_, a_work_, v_work_, force_work_;
+  line::HermiteStaticOptions load_options_;
+  double factored_dt_{0.0};  // the dt the factors in lu_ were built for (0: none usable)
+  long subdivided_intervals_{0};
+  int largest_subdivision_{1};
+};
+
+}  // namespace cabledyn::dynamics

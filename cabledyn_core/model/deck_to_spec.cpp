@@ -11,7 +11,6 @@ namespace cabledyn::model {
 namespace {
 
 constexpr const char* kLaterPoints = "points, bodies and rods issue";
-constexpr const char* kLaterSea = "sea-state issue";
 constexpr const char* kLaterBending = "bending-cable issue";
 
 deck::Diagnostic unsupported(int line, const std::string& feature, const std::string& later) {
@@ -59,9 +58,8 @@ std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck) {
     if (line.end_a.kind == deck::LineEnd::Kind::kRodEnd || line.end_b.kind == deck::LineEnd::Kind::kRodEnd)
       out.push_back(unsupported(line.line, "a line attached to a rod end", kLaterPoints));
   const deck::Options& o = deck.options;
-  if (o.water_kin.value.kind != deck::WaterKinSpec::Kind::kNone)
-    out.push_back(unsupported(o.water_kin.line, "WaterKin", kLaterSea));
-  if (o.currents.value != 0) out.push_back(unsupported(o.currents.line, "Currents", kLaterSea));
+  if (o.water_kin.value.kind == deck::WaterKinSpec::Kind::kSeaState)
+    out.push_back(unsupported(o.water_kin.line, "WaterKin SEASTATE (host-sampled fields)", "C ABI issue"));
   if (o.vessel_motion.value) out.push_back(unsupported(o.vessel_motion.line, "vesselMotion", kLaterPoints));
   if (o.vessel_rao.value) out.push_back(unsupported(o.vessel_rao.line, "vesselRAO", kLaterPoints));
   if (o.n_modes.value > 0) out.push_back(unsupported(o.n_modes.line, "nModes", "modal-analysis issue"));
@@ -100,13 +98,7 @@ ModelSpec deck_to_spec(const deck::Deck& deck, std::vector<MotionSample> motion)
   spec.clock.dt = o.dt_m.value;
   spec.clock.t_max = o.t_max.value;
 
-  const deck::CurrentSpec& current = o.current.value;
-  if (current.kind == deck::CurrentSpec::Kind::kUniform) {
-    spec.current = env::SteadyCurrent::uniform(vec(current.velocity));
-  } else if (current.kind == deck::CurrentSpec::Kind::kProfile) {
-    spec.current = env::SteadyCurrent::profile({{current.z[0], vec(current.level_velocity[0])},
-                                                 {current.z[1], vec(current.level_velocity[1])}});
-  }
+  spec.current = current_from_deck(deck);
 
   for (const deck::Point& point : deck.points)
     spec.points.push_back({point.id,

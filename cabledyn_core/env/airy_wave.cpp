@@ -1,6 +1,7 @@
 #include "cabledyn_core/env/airy_wave.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -9,6 +10,13 @@
 #include "cabledyn_core/env/dispersion.hpp"
 
 namespace cabledyn::env {
+namespace {
+
+// Components with kh above this take both depth exponentials as written (e^{-kh} would not be
+// a normal double); in 30 m of water that is waves shorter than about 0.27 m.
+constexpr double kOneExponentialLimit = 700.0;
+
+}  // namespace
 
 LinearWaveField::LinearWaveField(std::vector<WaveComponent> components, double depth,
                                  double gravity, Stretching stretching, double mean_level)
@@ -38,6 +46,11 @@ LinearWaveField::LinearWaveField(std::vector<WaveComponent> components, double d
     term.kx = term.k * term.cos_heading;
     term.ky = term.k * term.sin_heading;
     term.exp_minus_2kh = std::exp(-2.0 * term.k * depth);
+    term.exp_minus_kh = std::exp(-term.k * depth);
+    term.one_exponential = term.k * depth <= kOneExponentialLimit;
+    term.a_omega = c.amplitude * c.omega;
+    term.a_omega2 = term.a_omega * c.omega;
+    term.g_amplitude = gravity * c.amplitude;
     term.inv_sinh_factor = -1.0 / std::expm1(-2.0 * term.k * depth);
     term.inv_cosh_factor = 1.0 / (1.0 + term.exp_minus_2kh);
     terms_.push_back(term);
@@ -65,46 +78,85 @@ double LinearWaveField::elevation(double x, double y, double t) const {
   return eta;
 }
 
-WaveSample LinearWaveField::evaluate_at_mapped(double x, double y, double z_mapped,
-                                               double t) const {
-  WaveSample out;
-  double eta = mean_level_;
-  double uh_x = 0.0, uh_y = 0.0, uz = 0.0, ah_x = 0.0, ah_y = 0.0, az = 0.0, pd = 0.0;
-  for (const Term& term : terms_) {
-    const double theta = term.kx * x + term.ky * y - term.omega * t + term.phase;
-    const double cos_theta = std::cos(theta);
-    const double sin_theta = std::sin(theta);
-    // e^{k z'} and e^{-k (z' + 2h)}: at z' = -h both are e^{-kh} exactly, so u_z = 0 there.
-    const double rising = std::exp(term.k * z_mapped);
-    const double falling = std::exp(-term.k * (z_mapped + 2.0 * depth_));
+void LinearWaveField::accumulate(std::size_t first, std::size_t count, double z_mapped,
+                                 const double* cos_theta, const double* sin_theta,
+                                 KinematicSums& sums) const {
+  for (std::size_t j = 0; j < count; ++j) {
+    const Term& term = terms_[first + j];
+    double rising = 0.0, falling = 0.0;
+    if (term.one_exponential) {
+      // With s = z' + h >= 0 and E = e^{-k s}: e^{k z'} = e^{-kh} / E, e^{-k(z'+2h)} = e^{-kh} E,
+      // one exponential instead of two; at the bed E = 1, both are e^{-kh} and u_z = 0 exactly.
+      const double e = std::exp(-term.k * (z_mapped + depth_));
+      rising = term.exp_minus_kh / e;
+      falling = term.exp_minus_kh * e;
+    } else {
+      // e^{-kh} is not a normal double: both exponentials as written (equal at the bed).
+      rising = std::exp(term.k * z_mapped);
+      falling = std::exp(-term.k * (z_mapped + 2.0 * depth_));
+    }
     const double cosh_over_sinh = (rising + falling) * term.inv_sinh_factor;
     const double sinh_over_sinh = (rising - falling) * term.inv_sinh_factor;
     const double cosh_over_cosh = (rising + falling) * term.inv_cosh_factor;
-    const double a_omega = term.amplitude * term.omega;
-    const double a_omega2 = a_omega * term.omega;
-    const double horizontal = a_omega * cosh_over_sinh * cos_theta;
-    const double horizontal_rate = a_omega2 * cosh_over_sinh * sin_theta;
-    eta += term.amplitude * cos_theta;
-    uh_x += horizontal * term.cos_heading;
-    uh_y += horizontal * term.sin_heading;
-    uz += a_omega * sinh_over_sinh * sin_theta;
-    ah_x += horizontal_rate * term.cos_heading;
-    ah_y += horizontal_rate * term.sin_heading;
-    az -= a_omega2 * sinh_over_sinh * cos_theta;
-    pd += gravity_ * term.amplitude * cosh_over_cosh * cos_theta;
+    const double horizontal = term.a_omega * cosh_over_sinh * cos_theta[j];
+    const double horizontal_rate = term.a_omega2 * cosh_over_sinh * sin_theta[j];
+    sums.uh_x += horizontal * term.cos_heading;
+    sums.uh_y += horizontal * term.sin_heading;
+    sums.uz += term.a_omega * sinh_over_sinh * sin_theta[j];
+    sums.ah_x += horizontal_rate * term.cos_heading;
+    sums.ah_y += horizontal_rate * term.sin_heading;
+    sums.az -= term.a_omega2 * sinh_over_sinh * cos_theta[j];
+    sums.pd += term.g_amplitude * cosh_over_cosh * cos_theta[j];
   }
-  out.velocity = Eigen::Vector3d(uh_x, uh_y, uz);
-  out.acceleration = Eigen::Vector3d(ah_x, ah_y, az);
-  out.dynamic_pressure = pd;
+}
+
+double LinearWaveField::phases(std::size_t first, std::size_t count, double x, double y, double t,
+                               double eta, double* cos_theta, double* sin_theta) const {
+  for (std::size_t j = 0; j < count; ++j) {
+    const Term& term = terms_[first + j];
+    const double theta = term.kx * x + term.ky * y - term.omega * t + term.phase;
+    cos_theta[j] = std::cos(theta);
+    sin_theta[j] = std::sin(theta);
+    eta += term.amplitude * cos_theta[j];
+  }
+  return eta;
+}
+
+WaveSample LinearWaveField::finish(const KinematicSums& sums, double eta) {
+  WaveSample out;
+  out.velocity = Eigen::Vector3d(sums.uh_x, sums.uh_y, sums.uz);
+  out.acceleration = Eigen::Vector3d(sums.ah_x, sums.ah_y, sums.az);
+  out.dynamic_pressure = sums.pd;
   out.surface_z = eta;
   out.wet = true;
   return out;
 }
 
+WaveSample LinearWaveField::evaluate_at_mapped(double x, double y, double z_mapped,
+                                               double t) const {
+  // Phases in stack chunks: nothing is allocated, whatever the component count.
+  std::array<double, kPhaseChunk> cos_theta, sin_theta;
+  KinematicSums sums;
+  double eta = mean_level_;
+  for (std::size_t first = 0; first < terms_.size(); first += kPhaseChunk) {
+    const std::size_t count = std::min(kPhaseChunk, terms_.size() - first);
+    eta = phases(first, count, x, y, t, eta, cos_theta.data(), sin_theta.data());
+    accumulate(first, count, z_mapped, cos_theta.data(), sin_theta.data(), sums);
+  }
+  return finish(sums, eta);
+}
+
 WaveSample LinearWaveField::sample(const Eigen::Vector3d& x, double t,
                                    double amplitude_scale) const {
-  // Total elevation first: the wet/dry decision and the one Wheeler mapping use it.
-  const double eta = amplitude_scale * elevation(x.x(), x.y(), t);
+  // Total elevation first: the wet/dry decision and the one Wheeler mapping use it. A sea of
+  // at most one chunk keeps the phases of this pass for the kinematics (one sin/cos per
+  // component and sample); a larger one evaluates them again, chunk by chunk.
+  std::array<double, kPhaseChunk> cos_theta, sin_theta;
+  const bool one_chunk = terms_.size() <= kPhaseChunk;
+  const double unscaled =
+      one_chunk ? phases(0, terms_.size(), x.x(), x.y(), t, mean_level_, cos_theta.data(), sin_theta.data())
+                : elevation(x.x(), x.y(), t);
+  const double eta = amplitude_scale * unscaled;
   // The mapping (and the check that the trough stays above the bed, made for every point
   // since the whole column is then undefined) is made in both modes; without stretching the
   // point keeps its own elevation.
@@ -117,9 +169,14 @@ WaveSample LinearWaveField::sample(const Eigen::Vector3d& x, double t,
   const double z_mapped =
       stretching_ == Stretching::kWheeler ? std::clamp(stretched, -depth_, 0.0)
                                           : std::max(x.z(), -depth_);
-  WaveSample out = evaluate_at_mapped(x.x(), x.y(), z_mapped, t);
-  out.surface_z = eta;
-  return out;
+  if (!one_chunk) {
+    WaveSample out = evaluate_at_mapped(x.x(), x.y(), z_mapped, t);
+    out.surface_z = eta;
+    return out;
+  }
+  KinematicSums sums;
+  accumulate(0, terms_.size(), z_mapped, cos_theta.data(), sin_theta.data(), sums);
+  return finish(sums, eta);
 }
 
 }  // namespace cabledyn::env

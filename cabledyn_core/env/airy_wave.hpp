@@ -70,14 +70,32 @@ class LinearWaveField final : public WaveField {
   Stretching stretching() const noexcept { return stretching_; }
 
  private:
-  // Per-component constants, precomputed so that sample() does only the trigonometry and two
-  // exponentials per component.
+  // Per-component constants, precomputed so that a sample does only one sine/cosine pair and
+  // one exponential per component (two for kh > 700).
   struct Term {
     double amplitude, omega, phase, k, kx, ky, cos_heading, sin_heading;
+    double a_omega, a_omega2, g_amplitude;  // a omega, a omega^2, g a
     double exp_minus_2kh;       // e^{-2kh}
+    double exp_minus_kh;        // e^{-kh}
     double inv_sinh_factor;     // 1 / (1 - e^{-2kh})
     double inv_cosh_factor;     // 1 / (1 + e^{-2kh})
+    bool one_exponential;       // kh <= 700: e^{-kh} is a normal double
   };
+  // Running sums of one sample's kinematics.
+  struct KinematicSums {
+    double uh_x{0.0}, uh_y{0.0}, uz{0.0}, ah_x{0.0}, ah_y{0.0}, az{0.0}, pd{0.0};
+  };
+  // Phases held on the stack per chunk of components (2 x 16 KB).
+  static constexpr std::size_t kPhaseChunk = 2048;
+
+  // cos and sin of theta_i for components [first, first + count); returns eta plus their
+  // elevations, added in component order.
+  double phases(std::size_t first, std::size_t count, double x, double y, double t, double eta,
+                double* cos_theta, double* sin_theta) const;
+  // Adds the kinematics of components [first, first + count) at z' to sums.
+  void accumulate(std::size_t first, std::size_t count, double z_mapped, const double* cos_theta,
+                  const double* sin_theta, KinematicSums& sums) const;
+  static WaveSample finish(const KinematicSums& sums, double eta);
 
   std::vector<WaveComponent> components_;
   std::vector<Term> terms_;

@@ -104,6 +104,52 @@ std::optional<Eigen::VectorXd> slack_limit_nodes(const line::TensionLine& line,
   return q;
 }
 
+// The H -> 0 limit where the seabed keeps falling past the fairlead (spec, step 1): the hanging
+// leg from End A to its foot F, the excess slid down the frictionless slope past F to a fold P
+// (zero tension there), and the run back up the slope, under F, to the anchor. Each laid leg
+// takes half the excess; the fold is moved back by less than half an element so that it sits a
+// quarter element from a node, which keeps the element across the fold from collapsing onto one
+// point (the two legs share the fall line). Laid nodes are put on the floor under them.
+std::optional<Eigen::VectorXd> folded_limit_nodes(const line::TensionLine& line,
+                                                  const Eigen::Vector3d& end_a,
+                                                  const Eigen::Vector3d& end_b) {
+  const env::Environment& environment = line.environment();
+  if (!environment.has_seabed()) return std::nullopt;
+  const env::FloorPoint floor = environment.floor_at(end_a.x(), end_a.y());
+  const Eigen::Vector3d away = horizontal_direction(end_a, end_b);  // from the anchor past the foot
+  const double fall = floor.dz_dx * away.x() + floor.dz_dy * away.y();  // dz per metre, < 0 falling
+  const double rise = end_a.z() - floor.z;
+  const Eigen::Vector3d foot(end_a.x(), end_a.y(), floor.z);
+  const double run = (foot - end_b).norm();
+  const double length = line.unstretched_length();
+  if (!(fall < -1e-9) || rise <= 0.0 || length <= rise + run) return std::nullopt;
+  const Eigen::Vector3d down_slope = Eigen::Vector3d(away.x(), away.y(), fall).normalized();
+  const double element = length / line.element_count();
+  const double ideal = 0.5 * (length - rise - run);
+  // s_fold = rise + leg at (m + 1/4) element lengths, leg <= ideal (the lower leg a little slack).
+  const double quarter = std::floor((rise + ideal) / element - 0.25) + 0.25;
+  const double leg = std::max(quarter * element - rise, 0.0);
+  if (!(leg > 0.0)) return std::nullopt;
+  const Eigen::Vector3d fold = foot + leg * down_slope;
+  Eigen::VectorXd q(line.dof_count());
+  for (int i = 0; i < line.node_count(); ++i) {
+    const double s = line.node_arc_length()[i];
+    Eigen::Vector3d x;
+    if (s <= rise) {
+      x = end_a - s * Eigen::Vector3d::UnitZ();
+    } else if (s <= rise + leg) {
+      x = foot + (s - rise) * down_slope;
+    } else {
+      x = fold + (s - rise - leg) / (length - rise - leg) * (end_b - fold);
+    }
+    if (s > rise) x.z() = environment.floor_at(x.x(), x.y()).z;
+    q.segment<3>(3 * i) = x;
+  }
+  q.segment<3>(0) = end_a;
+  q.segment<3>(q.size() - 3) = end_b;
+  return q;
+}
+
 // Two straight legs A-P-B of total length L (P below the chord midpoint); the chord itself
 // when the line is no longer than it. Never compresses an element.
 Eigen::VectorXd two_leg_nodes(const line::TensionLine& line, const Eigen::Vector3d& end_a,
@@ -199,9 +245,15 @@ std::vector<Seed> static_seeds(const line::TensionLine& line, const Eigen::Vecto
   if (first && grounded) seeds.push_back(lowered(*first, "catenary lowered by the static penetration"));
   if (draped) seeds.push_back(lowered(*draped, "draped run lowered by the static penetration"));
   // 4. The H -> 0 limit for a grounded line longer than span plus rise.
+  // Where the seabed keeps falling past the fairlead the excess folds down the slope; otherwise
+  // it lies slack between the foot and the anchor.
   if (grounded) {
-    if (auto q = slack_limit_nodes(line, end_a, end_b)) {
-      Seed slack{"H -> 0 limit", std::move(*q)};
+    if (auto q = folded_limit_nodes(line, end_a, end_b)) {
+      Seed folded{"H -> 0 limit folded down the slope past the fairlead", std::move(*q)};
+      lift_onto_seabed(line, folded.q);
+      seeds.push_back(std::move(folded));
+    } else if (auto slack_q = slack_limit_nodes(line, end_a, end_b)) {
+      Seed slack{"H -> 0 limit", std::move(*slack_q)};
       lift_onto_seabed(line, slack.q);
       seeds.push_back(std::move(slack));
     }

@@ -1,7 +1,8 @@
 // Seeds of the EI = 0 static solve. spec: "Static equilibrium" / "EI = 0 path", step 1:
 // the analytic extensible catenary (grounded on the seabed plane through the anchor, or fully
 // suspended), the catenary lowered by the static penetration (a soft seabed), the H -> 0
-// limit with the excess on the seabed, the other catenary variant, and a two-leg polyline of
+// limit with the excess on the seabed (folded down a slope that keeps falling past the
+// fairlead, else slack), the other catenary variant, and a two-leg polyline of
 // the line length. Seed nodes deeper below the seabed than their static penetration are
 // lifted onto it.
 #pragma once

@@ -99,6 +99,10 @@ class StaticSolver {
       line::EvaluationOptions options = potential_options(q, law, lambda);
       const Eigen::VectorXd frozen = nonpotential_force(q, lambda, options);
       const double energy = line_.static_energy(q, options, &frozen);
+      // Round-off of the energy: its own size and that of the load potential it sums.
+      const double energy_round_off =
+          64.0 * kEpsilon *
+          (std::abs(energy) + largest_nodal_load() * line_.element_count() * q.lpNorm<Eigen::Infinity>());
       const Eigen::VectorXd gradient = residual_.segment(3, free_);
       const math::BandMatrix base_tangent = tangent_;
       bool accepted = false;
@@ -125,6 +129,18 @@ class StaticSolver {
           if (std::isfinite(trial_energy) && trial_energy <= energy + kArmijo * step * slope) {
             accepted = true;
             break;
+          }
+          // Close to an equilibrium, along directions of little stiffness (the nodes beside a
+          // slack fold), the energy change of a step falls below the round-off of the energy
+          // itself and the Armijo test cannot tell steps apart: a full step whose energy is the
+          // same to round-off is then taken if it reduces the residual.
+          if (backtrack == 0 && std::isfinite(trial_energy) &&
+              std::abs(trial_energy - energy) <= energy_round_off) {
+            const double trial_norm = evaluate(trial, law, lambda, false);
+            if (trial_norm < norm) {
+              accepted = true;
+              break;
+            }
           }
           step *= 0.5;
         }

@@ -4,9 +4,7 @@
 // fairlead's foot and folds back, with zero tension at the fold. The closed-form facts checked on
 // the equilibrium: the lowest tension is zero (to the solver tolerance) at a fold beyond the
 // foot (in a slack element across the fold), and on both laid legs the tension grows up the
-// slope by w sin(theta) per metre; the state is at rest in the march. On this mesh (50
-// elements) the tension-only stages converge from the folded seed; on 60 elements they stall
-// at 5.5e-8 of the load scale from every seed (docs/seabed.md, open points).
+// slope by w sin(theta) per metre; the state is at rest in the march.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -32,17 +30,20 @@ std::shared_ptr<const env::BathymetryGrid> planar(double slope_x) {
   return std::make_shared<env::BathymetryGrid>(x, y, z);
 }
 
-line::TensionLine chain_on(std::shared_ptr<const env::BathymetryGrid> grid, double length) {
+line::TensionLine chain_on(std::shared_ptr<const env::BathymetryGrid> grid, double length, int elements) {
   env::Environment environment;
   environment.bathymetry = std::move(grid);
-  return test::single_section_line(test::line_type(0.1, 80.0, 5.0e8, -0.5), length, 50, environment);
+  return test::single_section_line(test::line_type(0.1, 80.0, 5.0e8, -0.5), length, elements, environment);
 }
 
 TEST(SeabedFoldSeed, ExcessSlidesDownTheSlopePastTheFairleadAndFoldsWithZeroTension) {
   // 600 m of chain from a fairlead 125 m above the floor beneath it, anchor 400 m away and 35 m
   // up a 5 degree slope: span plus rise is about 527 m, so about 73 m is excess.
+  // 50 and 60 elements: on 60 the energy line search of the tension-only stages used to stall
+  // beside the slack fold (its energy steps below round-off); the residual fallback converges it.
+  for (const int elements : {50, 60}) {
   const double theta = 5.0 * M_PI / 180.0;
-  const line::TensionLine line = chain_on(planar(-std::tan(theta)), 600.0);
+  const line::TensionLine line = chain_on(planar(-std::tan(theta)), 600.0, elements);
   const Eigen::Vector3d fairlead(400.0, 0.0, -10.0), anchor(0.0, 0.0, -100.0);
 
   std::vector<std::string> notes;
@@ -65,12 +66,13 @@ TEST(SeabedFoldSeed, ExcessSlidesDownTheSlopePastTheFairleadAndFoldsWithZeroTens
   for (int i = 0; i < line.node_count(); ++i) furthest = std::max(furthest, result.q[3 * i]);
   ASSERT_GT(fold, 3);
   ASSERT_LT(fold, line.element_count() - 7);
-  // Tension steps on both laid legs next to the fold, each w sin(theta) L0 up the slope: the
-  // return leg between the touchdown and the fold is short (two elements past the slack one),
-  // the lower leg runs to the anchor.
-  double worst = 0.0;
+  // Tension steps on both laid legs next to the fold, each w sin(theta) L0 up the slope. The
+  // lower leg is a long grounded run: its steps are held to 1e-8. The return leg between the
+  // touchdown and the fold is short: its one step lies next to the touchdown, where the element
+  // toward End A is not yet parallel to the slope (measured 8e-7 and 1.9e-6), held to 1e-5.
   const double upper = result.element_tension[fold - 2] - result.element_tension[fold - 1];
-  worst = std::abs(upper / step_expected - 1.0);
+  const double upper_error = std::abs(upper / step_expected - 1.0);
+  double worst = 0.0;
   for (int k = 1; k <= 5; ++k) {
     const double lower = result.element_tension[fold + k + 1] - result.element_tension[fold + k];
     worst = std::max(worst, std::abs(lower / step_expected - 1.0));
@@ -85,14 +87,17 @@ TEST(SeabedFoldSeed, ExcessSlidesDownTheSlopePastTheFairleadAndFoldsWithZeroTens
   for (int step = 0; step < 500; ++step) ASSERT_TRUE(stepper.advance(state, 0.1 * step, 0.1, ends, ends).converged);
   const double moved = (state.q - result.q).lpNorm<Eigen::Infinity>();
 
-  std::printf("fold past the fairlead: seed [%s], stage [%s]; lowest tension %.3e N at element %d, %.2f m past the "
-              "foot; steps %.4f N expected, worst %.1e; 50 s at rest: nodes moved %.1e m\n",
-              result.seed.c_str(), result.stage.c_str(), lowest, fold, furthest - fairlead.x(), step_expected, worst, moved);
+  std::printf("fold past the fairlead, %d elements: seed [%s], stage [%s]; lowest tension %.3e N at element %d, %.2f m past the "
+              "foot; steps %.4f N expected, lower leg worst %.1e, return leg %.1e; 50 s at rest: nodes moved %.1e m\n",
+              elements, result.seed.c_str(), result.stage.c_str(), lowest, fold, furthest - fairlead.x(), step_expected, worst,
+              upper_error, moved);
   EXPECT_GE(lowest, 0.0);
   EXPECT_LT(lowest, 1e-6 * result.end_force.head<3>().norm());
   EXPECT_GT(furthest - fairlead.x(), 10.0);  // the fold lies down the slope, past the foot
-  EXPECT_LT(worst, 1e-6);
+  EXPECT_LT(worst, 1e-8);
+  EXPECT_LT(upper_error, 1e-5);
   EXPECT_LT(moved, 1e-6);
+  }
 }
 
 }  // namespace

@@ -105,7 +105,7 @@ std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck) {
   if (o.water_depth.value && o.bathymetry_file.value)
     out.push_back(unsupported(std::max(o.water_depth.line, o.bathymetry_file.line),
                               "WtrDpth beside a bathymetry file (MoorDyn's wave depth over a 3-D seafloor)",
-                              kLaterSea));
+                              "sea-state issue"));
   if (o.water_kin.value.kind == deck::WaterKinSpec::Kind::kSeaState)
     out.push_back(unsupported(o.water_kin.line, "WaterKin SEASTATE (host-sampled fields)", "C ABI issue"));
   if (o.vessel_motion.value) out.push_back(unsupported(o.vessel_motion.line, "vesselMotion", kLaterPoints));

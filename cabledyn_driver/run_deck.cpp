@@ -60,6 +60,8 @@ PreparedDeck prepare(const std::string& deck_path) {
   const deck::Deck& deck = prepared.deck;
   prepared.spec = model::deck_to_spec(deck, motion_samples(deck::read_motion_file(deck)));
   if (deck.options.motion_file.value) prepared.inputs.push_back(deck.options.motion_file.value->resolved);
+  if (deck.options.vessel_motion.value) prepared.inputs.push_back(deck.options.vessel_motion.value->resolved);
+  if (deck.options.vessel_rao.value) prepared.inputs.push_back(deck.options.vessel_rao.value->resolved);
   return prepared;
 }
 

@@ -6,7 +6,13 @@
 
 #include "cabledyn_core/deck/diagnostics.hpp"
 #include "cabledyn_core/env/bathymetry_file.hpp"
+#include "cabledyn_core/env/airy_wave.hpp"
+#include "cabledyn_core/env/sea_state.hpp"
+#include "cabledyn_core/math/euler_angles.hpp"
 #include "cabledyn_core/model/sea_from_deck.hpp"
+#include "cabledyn_core/model/vessel_files.hpp"
+#include "cabledyn_core/object/vessel_rao.hpp"
+#include "cabledyn_core/object/vessel_record.hpp"
 
 namespace cabledyn::model {
 namespace {
@@ -35,12 +41,74 @@ const deck::LineType& line_type(const deck::Deck& deck, const std::string& name,
   return *type;
 }
 
+// Coupled/Vessel BODIES: standalone, the pose is held at the deck's (the host drives it through
+// the C ABI); Body<N> points ride on it.
+void add_bodies(const deck::Deck& deck, ModelSpec& spec) {
+  for (const deck::Body& body : deck.bodies) {
+    if (body.kind != deck::BodyKind::kCoupled) continue;
+    const math::Rigid6Angles angles =
+        math::rigid6_angles_from_degrees(body.attitude_deg[0], body.attitude_deg[1], body.attitude_deg[2]);
+    BodySpec out;
+    out.id = body.id;
+    out.motion = std::make_shared<object::HeldPose>(vec(body.position), math::rigid6_rotation(angles));
+    out.deck_line = body.line;
+    spec.bodies.push_back(out);
+  }
+}
+
+// vesselMotion / vesselRAO: the standalone vessel carrying every Coupled/Vessel point.
+void add_vessel(const deck::Deck& deck, ModelSpec& spec) {
+  const deck::Options& o = deck.options;
+  spec.vessel_reference = vec(o.vessel_ref.value);
+  const auto at_line = [&](int line, const std::string& message) {
+    return deck::DeckError(deck.file_name, {line, message, "", "deck"});
+  };
+  if (o.vessel_motion.value) {
+    auto record = std::make_shared<object::VesselRecord>([&] {
+      try {
+        return object::VesselRecord(read_vessel_motion_file(o.vessel_motion.value->resolved), spec.vessel_reference,
+                                    "vesselMotion " + o.vessel_motion.value->resolved);
+      } catch (const InputError& error) {
+        throw at_line(o.vessel_motion.line, error.what());
+      }
+    }());
+    const double t_max = o.t_max.value.value_or(0.0);
+    const double tolerance = 100 * 2.220446049250313e-16 * std::max(1.0, t_max);
+    if (record->first_time() > tolerance || record->last_time() < t_max - tolerance)
+      throw at_line(o.vessel_motion.line, "the vesselMotion record spans [" + number(record->first_time()) + ", " +
+                                              number(record->last_time()) + "] s and must cover [0, TMax = " +
+                                              number(t_max) + "] s");
+    spec.vessel = std::move(record);
+  }
+  if (o.vessel_rao.value) {
+    const object::RaoTable table = read_vessel_rao_file(o.vessel_rao.value->resolved);
+    const auto* sea = dynamic_cast<const env::SeaState*>(spec.sea.get());
+    const auto* waves = sea ? dynamic_cast<const env::LinearWaveField*>(sea->waves()) : nullptr;
+    if (!waves)
+      throw at_line(o.vessel_rao.line, "vesselRAO needs linear deck waves (waves airy, jonswap or a spectral train); "
+                                       "this deck has none, or stream-function waves");
+    std::vector<object::RaoWave> components;
+    for (std::size_t i = 0; i < waves->components().size(); ++i) {
+      const env::WaveComponent& c = waves->components()[i];
+      components.push_back({c.amplitude, c.omega, c.phase, c.heading, waves->wavenumber(i)});
+    }
+    try {
+      spec.vessel = std::make_shared<object::RaoVesselMotion>(table, components, spec.vessel_reference, sea->ramp());
+    } catch (const InputError& error) {
+      throw at_line(o.vessel_rao.line, error.what());
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck) {
   std::vector<deck::Diagnostic> out;
   const auto first_line = [](const auto& rows) { return rows.empty() ? 0 : rows.front().line; };
-  if (!deck.bodies.empty()) out.push_back(unsupported(first_line(deck.bodies), "BODIES", kLaterPoints));
+  // Coupled/Vessel bodies are prescribed (held at their deck pose standalone); free bodies wait.
+  for (const deck::Body& body : deck.bodies)
+    if (body.kind == deck::BodyKind::kPoint3 || body.kind == deck::BodyKind::kRigid6)
+      out.push_back(unsupported(body.line, "BODIES", kLaterPoints));  // free Point3/Rigid6 bodies
   if (!deck.rods.empty()) out.push_back(unsupported(first_line(deck.rods), "RODS", kLaterPoints));
   if (!deck.external_loads.empty())
     out.push_back(unsupported(first_line(deck.external_loads), "EXTERNAL LOADS", kLaterPoints));
@@ -58,7 +126,9 @@ std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck) {
   for (const deck::Point& point : deck.points) {
     const bool free = point.kind == deck::PointKind::kFree || point.kind == deck::PointKind::kConnect;
     has_free_points = has_free_points || free;
-    if (point.kind != deck::PointKind::kFixed && point.kind != deck::PointKind::kCoupled && !free)
+    const deck::Body* body = point.kind == deck::PointKind::kBody ? deck::find_body(deck, point.object_id) : nullptr;
+    const bool prescribed_body = body && body->kind == deck::BodyKind::kCoupled;
+    if (point.kind != deck::PointKind::kFixed && point.kind != deck::PointKind::kCoupled && !free && !prescribed_body)
       out.push_back(unsupported(point.line, "POINTS type \"" + point.type_as_written + "\"", kLaterPoints));
   }
   if (has_free_points && deck.options.body_scheme.value == deck::BodyScheme::kStaggered)
@@ -108,8 +178,13 @@ std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck) {
                               "sea-state issue"));
   if (o.water_kin.value.kind == deck::WaterKinSpec::Kind::kSeaState)
     out.push_back(unsupported(o.water_kin.line, "WaterKin SEASTATE (host-sampled fields)", "C ABI issue"));
-  if (o.vessel_motion.value) out.push_back(unsupported(o.vessel_motion.line, "vesselMotion", kLaterPoints));
-  if (o.vessel_rao.value) out.push_back(unsupported(o.vessel_rao.line, "vesselRAO", kLaterPoints));
+  if (o.vessel_motion.value && o.vessel_rao.value)
+    out.push_back(refused(o.vessel_rao.line, "OPTIONS vesselMotion and vesselRAO are mutually exclusive"));
+  if ((o.vessel_motion.value || o.vessel_rao.value) && o.motion_file.value)
+    out.push_back(refused(o.motion_file.line, "OPTIONS motionFile and vesselMotion/vesselRAO are mutually exclusive"));
+  if ((o.vessel_motion.value || o.vessel_rao.value) && has_free_points)
+    out.push_back(unsupported(std::max(o.vessel_motion.line, o.vessel_rao.line),
+                              "vesselMotion/vesselRAO with Free/Connect points", kLaterPoints));
   if (o.n_modes.value > 0) out.push_back(unsupported(o.n_modes.line, "nModes", "modal-analysis issue"));
   return out;
 }
@@ -154,6 +229,10 @@ ModelSpec deck_to_spec(const deck::Deck& deck, std::vector<MotionSample> motion)
       out.kind = PointKind::kFree;
       out.params = {point.mass, point.volume, point.cda, point.ca};
     }
+    if (point.kind == deck::PointKind::kBody) {
+      out.kind = PointKind::kBody;  // position: the offset in the body's frame
+      out.body = point.object_id;
+    }
     out.position = vec(point.position);
     out.deck_line = point.line;
     spec.points.push_back(out);
@@ -194,6 +273,8 @@ ModelSpec deck_to_spec(const deck::Deck& deck, std::vector<MotionSample> motion)
   }
   spec.sea = sea_from_deck(deck);
   spec.motion = std::move(motion);
+  add_bodies(deck, spec);
+  add_vessel(deck, spec);
   return spec;
 }
 

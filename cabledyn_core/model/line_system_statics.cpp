@@ -149,8 +149,9 @@ void Model::solve_free_point_statics() {
     line.line = runtime.line.get();
     line.free_a = free_of_point_[runtime.point_a];
     line.free_b = free_of_point_[runtime.point_b];
-    line.held_a = spec_.points[runtime.point_a].position;
-    line.held_b = spec_.points[runtime.point_b].position;
+    // Held ends at their t = 0 position (a vessel or body point: carried by its pose).
+    line.held_a = point_motion(runtime.point_a, 0.0).position;
+    line.held_b = point_motion(runtime.point_b, 0.0).position;
     line.accepted = runtime.committed.q;  // the line solved with the points held
     lines.push_back(std::move(line));
   }

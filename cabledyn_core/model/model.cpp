@@ -21,7 +21,7 @@ Model::Model(ModelSpec spec, MessageSink* messages)
 
   for (const PointSpec& point : spec_.points) {
     for (int k = 0; k < 3; ++k) require_finite(point.position[k], "point " + std::to_string(point.id), "position");
-    const bool driven = point.kind == PointKind::kCoupled || point.kind == PointKind::kVessel;
+    const bool driven = (point.kind == PointKind::kCoupled || point.kind == PointKind::kVessel) && !spec_.vessel;
     if (!motion_.empty() && driven && !motion_.has_point(point.id))
       throw InputError("motionFile", "", "must provide every Coupled/Vessel point at every dtM time (point " +
                                              std::to_string(point.id) + " has no rows)");
@@ -30,6 +30,24 @@ Model::Model(ModelSpec spec, MessageSink* messages)
     result.kind = point.kind;
     result.motion.position = point.position;
     point_results_.push_back(result);
+  }
+  if (spec_.vessel && !motion_.empty())
+    throw InputError("motionFile", "", "and a vessel motion (vesselMotion / vesselRAO) are mutually exclusive");
+  // Prescribed bodies and the points they carry.
+  for (const BodySpec& body : spec_.bodies) {
+    if (!body.motion) throw InputError("body " + std::to_string(body.id), "motion", "is missing");
+    BodyResult result;
+    result.id = body.id;
+    body_results_.push_back(result);
+  }
+  body_of_point_.assign(spec_.points.size(), -1);
+  for (std::size_t k = 0; k < spec_.points.size(); ++k) {
+    if (spec_.points[k].kind != PointKind::kBody) continue;
+    for (std::size_t b = 0; b < spec_.bodies.size(); ++b)
+      if (spec_.bodies[b].id == spec_.points[k].body) body_of_point_[k] = static_cast<int>(b);
+    if (body_of_point_[k] < 0)
+      throw InputError("point " + std::to_string(spec_.points[k].id), "Body", "refers to a body that does not exist",
+                       std::to_string(spec_.points[k].body));
   }
   for (const MotionSample& sample : spec_.motion) {
     const int index = point_index(sample.point);
@@ -117,6 +135,15 @@ int Model::point_index(int id) const {
 dynamics::EndMotion Model::point_motion(int index, double t) const {
   const PointSpec& point = spec_.points[index];
   if (free_of_point_[index] >= 0) return free_points_[free_of_point_[index]].committed;
+  if (point.kind == PointKind::kBody) {
+    const object::CarriedPoint carried = object::carry(spec_.bodies[body_of_point_[index]].motion->at(t), point.position);
+    return {carried.position, carried.velocity, carried.acceleration};
+  }
+  const bool driven = point.kind == PointKind::kCoupled || point.kind == PointKind::kVessel;
+  if (driven && spec_.vessel) {
+    const object::CarriedPoint carried = object::carry(spec_.vessel->at(t), point.position - spec_.vessel_reference);
+    return {carried.position, carried.velocity, carried.acceleration};
+  }
   if (point.kind != PointKind::kFixed && !motion_.empty()) return motion_.at(point.id, t);
   return {point.position, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
 }
@@ -199,6 +226,20 @@ void Model::refresh_results() {
     runtime.stepper->tensions(runtime.committed, time_, result.end_force, result.element_tension);
     point_results_[runtime.point_a].force += result.end_force.head<3>();
     point_results_[runtime.point_b].force += result.end_force.tail<3>();
+  }
+  // A body takes the line-end forces of its points and their moment about its reference.
+  for (std::size_t b = 0; b < body_results_.size(); ++b) {
+    BodyResult& body = body_results_[b];
+    body.motion = spec_.bodies[b].motion->at(time_);
+    std::vector<Eigen::Vector3d> positions, forces;
+    for (std::size_t k = 0; k < point_results_.size(); ++k)
+      if (body_of_point_[k] == static_cast<int>(b)) {
+        positions.push_back(point_results_[k].motion.position);
+        forces.push_back(point_results_[k].force);
+      }
+    const object::BodyLoad load = object::resultant_about(body.motion.position, positions, forces);
+    body.force = load.force;
+    body.moment = load.moment;
   }
 }
 

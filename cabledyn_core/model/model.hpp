@@ -43,6 +43,15 @@ struct PointResult {
   Eigen::Vector3d force{Eigen::Vector3d::Zero()};        ///< resultant of attached line-end forces, N
 };
 
+/// The resultant load of a prescribed body's points: the sum of the line-end forces on them and
+/// their moment about the body's reference point, at the current time.
+struct BodyResult {
+  int id{0};
+  object::RigidMotion motion;                       ///< the body's pose and rates now
+  Eigen::Vector3d force{Eigen::Vector3d::Zero()};   ///< N
+  Eigen::Vector3d moment{Eigen::Vector3d::Zero()};  ///< N m, about motion.position
+};
+
 /// How the free points' static force balance was found (empty solver: no free points).
 struct PointStaticsReport {
   std::string solver;
@@ -85,6 +94,7 @@ class Model {
   const ModelSpec& spec() const noexcept { return spec_; }
   const std::vector<LineResult>& lines() const noexcept { return line_results_; }
   const std::vector<PointResult>& points() const noexcept { return point_results_; }
+  const std::vector<BodyResult>& bodies() const noexcept { return body_results_; }
   /// Index of the line / point with this deck id, or -1.
   int line_index(int id) const;
   int point_index(int id) const;
@@ -118,6 +128,8 @@ class Model {
   std::vector<std::unique_ptr<LineRuntime>> lines_;
   std::vector<LineResult> line_results_;
   std::vector<PointResult> point_results_;
+  std::vector<BodyResult> body_results_;
+  std::vector<int> body_of_point_;  // point index -> index into spec_.bodies, or -1
   std::vector<FreePoint> free_points_;
   std::vector<int> free_of_point_;   // point index -> free point index, or -1
   std::vector<int> system_lines_;    // lines with an end on a free point

@@ -15,6 +15,7 @@
 #include "cabledyn_core/env/environment.hpp"
 #include "cabledyn_core/line/tension_line.hpp"
 #include "cabledyn_core/object/point.hpp"
+#include "cabledyn_core/object/rigid_motion.hpp"
 #include "cabledyn_core/statics/point_equilibrium.hpp"
 
 namespace cabledyn::model {
@@ -24,6 +25,7 @@ enum class PointKind {
   kCoupled,  ///< a fairlead driven by the host or a motion file (held in statics)
   kVessel,   ///< as Coupled (standalone: a prescribed vessel point)
   kFree,     ///< a Free or Connect point: three translational DOFs (docs/points.md)
+  kBody,     ///< carried by a prescribed body (PointSpec::body); position = body-frame offset
 };
 
 struct PointSpec {
@@ -32,6 +34,16 @@ struct PointSpec {
   Eigen::Vector3d position{Eigen::Vector3d::Zero()};  ///< m, global (kFree: the initial guess)
   int deck_line{0};                                  ///< 0 when not from a deck
   object::PointParams params{};                      ///< kFree only: mass, volume, CdA, Ca
+  int body{0};                                       ///< kBody only: the BodySpec id
+};
+
+/// A body whose 6-DOF pose is prescribed (a Fixed body, or a Coupled body driven by the host
+/// or held at its deck pose): it carries its kBody points rigidly (docs/bodies_vessels.md).
+struct BodySpec {
+  int id{0};
+  /// The pose and its rates; never null once the model is built.
+  std::shared_ptr<const object::RigidMotionSource> motion;
+  int deck_line{0};
 };
 
 struct LineSpec {
@@ -76,6 +88,11 @@ struct ModelSpec {
   bool points_at_deck_position{false};
   /// motionFile rows (every Coupled/Vessel point at every grid time), sorted or not.
   std::vector<MotionSample> motion;
+  /// The standalone vessel (vesselMotion or vesselRAO), or null: when set it carries every
+  /// Coupled/Vessel point at the vessel-frame offset position - vessel_reference.
+  std::shared_ptr<const object::RigidMotionSource> vessel;
+  Eigen::Vector3d vessel_reference{Eigen::Vector3d::Zero()};  ///< vesselRef, m
+  std::vector<BodySpec> bodies;
 };
 
 }  // namespace cabledyn::model

@@ -52,6 +52,20 @@ struct BodyResult {
   Eigen::Vector3d moment{Eigen::Vector3d::Zero()};  ///< N m, about motion.position
 };
 
+/// The load the lines return to a prescribed object (a Coupled/Vessel point or a prescribed
+/// body) with its analytic derivatives, the lines' interior DOFs statically condensed (spec
+/// "Tension and coupled loads"). Rows: force (N), then moment about the reference point (N m;
+/// zero for a point). Columns: the object's translation, then its small rotation about the
+/// reference point (global axes; zero for a point), for position (d_dq), velocity / angular
+/// velocity (d_dv) and acceleration / angular acceleration (d_da, with the line end mass and
+/// added mass). model/coupled_loads.cpp.
+struct CoupledLoad {
+  Eigen::Matrix<double, 6, 1> load{Eigen::Matrix<double, 6, 1>::Zero()};
+  Eigen::Matrix<double, 6, 6> d_dq{Eigen::Matrix<double, 6, 6>::Zero()};
+  Eigen::Matrix<double, 6, 6> d_dv{Eigen::Matrix<double, 6, 6>::Zero()};
+  Eigen::Matrix<double, 6, 6> d_da{Eigen::Matrix<double, 6, 6>::Zero()};
+};
+
 /// How the free points' static force balance was found (empty solver: no free points).
 struct PointStaticsReport {
   std::string solver;
@@ -95,6 +109,10 @@ class Model {
   const std::vector<LineResult>& lines() const noexcept { return line_results_; }
   const std::vector<PointResult>& points() const noexcept { return point_results_; }
   const std::vector<BodyResult>& bodies() const noexcept { return body_results_; }
+  /// The coupled load of a held (Fixed/Coupled/Vessel/Body) point or of a prescribed body at
+  /// the committed state. Throws InputError for an unknown id or a free point.
+  CoupledLoad point_coupled_load(int point_id);
+  CoupledLoad body_coupled_load(int body_id);
   /// Index of the line / point with this deck id, or -1.
   int line_index(int id) const;
   int point_index(int id) const;
@@ -112,6 +130,8 @@ class Model {
   dynamics::EndMotions end_motions(const LineRuntime& line, double t) const;
   dynamics::EndMotion point_motion(int point_index, double t) const;
   void refresh_results();
+  // model/coupled_loads.cpp: the load on the points in `points` (indices) about `reference`.
+  CoupledLoad coupled_load_of(const std::vector<int>& points, const Eigen::Vector3d& reference, bool with_rotation);
   // model/line_system_statics.cpp
   void solve_free_point_statics();
   // model/line_system_dynamics.cpp

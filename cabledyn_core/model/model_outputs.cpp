@@ -5,6 +5,7 @@
 
 #include "cabledyn_core/base/errors.hpp"
 #include "cabledyn_core/io/node_geometry.hpp"
+#include "cabledyn_core/math/euler_angles.hpp"
 
 namespace cabledyn::model {
 namespace {
@@ -105,6 +106,32 @@ double touchdown_value(const Model& model, const io::ChannelSpec& channel, const
   }
 }
 
+// A prescribed body's channel: pose and rates (angles x-y'-z'' in deg, angular rates in deg/s
+// and deg/s^2, global components) and the line load on it about its reference point.
+double body_value(const Model& model, const io::ChannelSpec& channel) {
+  using io::ChannelKind;
+  const BodyResult* body = nullptr;
+  for (const BodyResult& candidate : model.bodies())
+    if (candidate.id == channel.object_id) body = &candidate;
+  if (!body) io::refuse_unevaluated(channel);
+  const int k = axis(channel.component);
+  const object::RigidMotion& m = body->motion;
+  switch (channel.kind) {
+    case ChannelKind::kBodyPosition: return m.position[k];
+    case ChannelKind::kBodyAttitude: {
+      const math::Rigid6Angles angles = math::rigid6_angles_from_rotation(m.rotation);
+      return math::radians_to_degrees(k == 0 ? angles.rx : k == 1 ? angles.ry : angles.rz);
+    }
+    case ChannelKind::kBodyVelocity: return m.velocity[k];
+    case ChannelKind::kBodyAngularVelocity: return math::radians_to_degrees(m.omega[k]);
+    case ChannelKind::kBodyAcceleration: return m.acceleration[k];
+    case ChannelKind::kBodyAngularAcceleration: return math::radians_to_degrees(m.alpha[k]);
+    case ChannelKind::kBodyForce: return body->force[k];
+    case ChannelKind::kBodyMoment: return body->moment[k];
+    default: io::refuse_unevaluated(channel);
+  }
+}
+
 }  // namespace
 
 io::OutputCatalog output_catalog(const Model& model) {
@@ -112,6 +139,7 @@ io::OutputCatalog output_catalog(const Model& model) {
   for (const LineResult& line : model.lines())
     catalog.lines.push_back({line.id, line.line->node_count(), false});
   for (const PointResult& point : model.points()) catalog.point_ids.push_back(point.id);
+  for (const BodyResult& body : model.bodies()) catalog.body_ids.push_back(body.id);
   catalog.has_seabed = model.spec().environment.has_seabed();
   return catalog;
 }
@@ -119,8 +147,8 @@ io::OutputCatalog output_catalog(const Model& model) {
 void require_evaluable(std::span<const io::ChannelSpec> channels) {
   for (const io::ChannelSpec& channel : channels) {
     const io::ChannelFamily family = io::channel_family(channel.kind);
-    if (family == io::ChannelFamily::kBody || family == io::ChannelFamily::kRod)
-      io::refuse_unevaluated(channel);
+    // Body channels exist only for the model's prescribed bodies (the catalog lists no other).
+    if (family == io::ChannelFamily::kRod) io::refuse_unevaluated(channel);
   }
 }
 
@@ -182,6 +210,15 @@ double channel_value(const Model& model, const io::ChannelSpec& channel) {
       if (channel.kind == ChannelKind::kPointForce) return point.force[axis(channel.component)];
       return std::hypot(point.force.x(), point.force.y());
     }
+    case ChannelKind::kBodyPosition:
+    case ChannelKind::kBodyAttitude:
+    case ChannelKind::kBodyVelocity:
+    case ChannelKind::kBodyAngularVelocity:
+    case ChannelKind::kBodyAcceleration:
+    case ChannelKind::kBodyAngularAcceleration:
+    case ChannelKind::kBodyForce:
+    case ChannelKind::kBodyMoment:
+      return body_value(model, channel);
     case ChannelKind::kTouchdownArcLength:
     case ChannelKind::kTouchdownPosition:
     case ChannelKind::kTouchdownLayback:

@@ -23,6 +23,7 @@
 #include "cabledyn_core/math/rotation.hpp"
 #include "cabledyn_core/model/deck_to_spec.hpp"
 #include "cabledyn_core/model/model.hpp"
+#include "cabledyn_core/model/model_outputs.hpp"
 
 namespace cabledyn::model {
 namespace {
@@ -78,6 +79,14 @@ TEST(BodiesDeck, CoupledBodyCarriesItsPointAndTakesItsLoad) {
   EXPECT_LT((body.force - point.force).norm(), 1e-12 * point.force.norm());
   EXPECT_GT(point.force.norm(), 1e3);
   EXPECT_LT((body.moment - (expected - r).cross(point.force)).norm(), 1e-9 * point.force.norm());
+  // The Body channels report the pose (Rz = 30 deg) and the load.
+  const std::vector<io::ChannelToken> tokens{{"Body1Rz", 1}, {"Body1Pz", 2}, {"Body1Fx", 3}, {"Body1Mz", 4}};
+  const std::vector<io::ChannelSpec> channels = io::parse_channels(tokens, output_catalog(model));
+  require_evaluable(channels);
+  EXPECT_NEAR(channel_value(model, channels[0]), 30.0, 1e-12);
+  EXPECT_DOUBLE_EQ(channel_value(model, channels[1]), -5.0);
+  EXPECT_DOUBLE_EQ(channel_value(model, channels[2]), body.force.x());
+  EXPECT_DOUBLE_EQ(channel_value(model, channels[3]), body.moment.z());
   model.start_dynamics();
   for (int k = 0; k < 5; ++k) model.advance(0.01);
   EXPECT_LT((model.points()[model.point_index(1)].motion.position - expected).norm(), 1e-12);

@@ -24,6 +24,7 @@
 #include "cabledyn_core/model/deck_to_spec.hpp"
 #include "cabledyn_core/model/model.hpp"
 #include "cabledyn_core/model/model_outputs.hpp"
+#include "cabledyn_core/model/vessel_files.hpp"
 
 namespace cabledyn::model {
 namespace {
@@ -189,6 +190,38 @@ TEST(VesselDeck, AWaveHeadingBeyondTheRaoTableIsRefused) {
     EXPECT_NE(text.find("heading"), std::string::npos) << text;
     EXPECT_NE(text.find("350"), std::string::npos) << text;
   }
+}
+
+}  // namespace
+}  // namespace cabledyn::model
+
+namespace cabledyn::model {
+namespace {
+
+// The original's vessel record (12 s surge/heave/pitch after a quintic ramp): its angles (deg)
+// and rates (rad/s) and its displacements and velocities agree under this reader's units, row
+// against central differences of the neighbouring rows (O(h^2), h = 0.05 s).
+TEST(VesselMotionFile, TheOriginalsRecordIsReadInConsistentUnits) {
+  const std::filesystem::path path = std::filesystem::path(CABLEDYN_SHARED_DIR) /
+                                     "cabledyn_decks/examples/data/vessel/vessel_surge_heave_pitch_12s_dt005.txt";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared decks not found: " << path;
+  const std::vector<object::VesselRecordRow> rows = read_vessel_motion_file(path.string());
+  ASSERT_GT(rows.size(), 100u);
+  double worst_omega = 0.0, worst_velocity = 0.0, largest_omega = 0.0, largest_velocity = 0.0;
+  for (std::size_t k = 1; k + 1 < rows.size(); ++k) {
+    const double h = rows[k + 1].time - rows[k - 1].time;
+    const Eigen::Vector3d omega = math::vee((rows[k + 1].rotation - rows[k - 1].rotation) / h * rows[k].rotation.transpose());
+    const Eigen::Vector3d velocity = (rows[k + 1].displacement - rows[k - 1].displacement) / h;
+    worst_omega = std::max(worst_omega, (omega - rows[k].omega).norm());
+    worst_velocity = std::max(worst_velocity, (velocity - rows[k].velocity).norm());
+    largest_omega = std::max(largest_omega, rows[k].omega.norm());
+    largest_velocity = std::max(largest_velocity, rows[k].velocity.norm());
+  }
+  EXPECT_GT(largest_omega, 1e-2);  // 3 deg at 12 s: 0.027 rad/s
+  EXPECT_LT(worst_omega, 1e-3 * largest_omega);
+  EXPECT_LT(worst_velocity, 1e-3 * largest_velocity);
+  const object::VesselRecord record(rows, Eigen::Vector3d::Zero());
+  EXPECT_NEAR(record.last_time(), 36.0, 1e-9);
 }
 
 }  // namespace

@@ -45,7 +45,7 @@ EndMotion quintic_motion(const EndMotion& start, const EndMotion& end, double T,
 }
 
 HermiteLineStepper::HermiteLineStepper(const line::HermiteLine& line, GeneralisedAlpha scheme,
-                                       HermiteStepperSettings settings)
+                                       HermiteStepperSettings settings, const env::FluidField* fluid)
     : line_(line),
       scheme_(scheme),
       settings_(settings),
@@ -61,6 +61,9 @@ HermiteLineStepper::HermiteLineStepper(const line::HermiteLine& line, Generalise
     v->setZero(n);
   g_free_.setZero(free_);
   correction_.setZero(free_);
+  fluid_ = fluid;
+  load_options_.fluid = fluid;
+  step_mass_.resize(line.element_count());
   tributary_.assign(line.node_count(), 0.0);
   const auto& elements = line.elements();
   for (int e = 0; e < line.element_count(); ++e) {
@@ -79,21 +82,41 @@ void HermiteLineStepper::set_ends(HermiteLineState& state, const EndMotions& end
   state.a.segment<3>(last) = ends.b.acceleration;
 }
 
+void HermiteLineStepper::multiply_step_mass(const Eigen::VectorXd& x, Eigen::VectorXd& out) const {
+  out.setZero();
+  for (int e = 0; e < line_.element_count(); ++e) out.segment<12>(6 * e) += step_mass_[e] * x.segment<12>(6 * e);
+}
+
+void HermiteLineStepper::begin_step(const HermiteLineState& committed, double t) {
+  // The consistent added mass is evaluated at the step start and held over the step.
+  load_options_.time = t;
+  line_.step_masses(committed.q, load_options_, step_mass_);
+}
+
 void HermiteLineStepper::initialize(HermiteLineState& state, const EndMotions& ends, double t) {
-  (void)t;  // no time-dependent loads on this path yet
   const int n = line_.dof_count();
   if (state.q.size() != n) throw InputError(line_.name(), "state", "has the wrong size", std::to_string(state.q.size()));
   if (state.v.size() != n) state.v.setZero(n);
   state.a.setZero(n);
   state.force.setZero(n);
   set_ends(state, ends);
+  load_options_.time = t;
+  line_.require_submerged(state.q, load_options_);
   line_.evaluate_dynamic(state.q, state.v, load_options_, state.force, nullptr, map_, {});
+  begin_step(state, t);
   // M_ff a_f = -(r_f + M_fp a_p): the free accelerations balance the forces at t.
   mixed_a_ = state.a;
-  line_.multiply_mass(mixed_a_, inertia_);
+  multiply_step_mass(mixed_a_, inertia_);
   for (int i = 0; i < n; ++i)
     if (map_[i] >= 0) g_free_[map_[i]] = -(state.force[i] + inertia_[i]);
-  line_.assemble_mass(tangent_, map_);
+  tangent_.zero();
+  {
+    std::array<int, 12> dofs{};
+    for (int e = 0; e < line_.element_count(); ++e) {
+      for (int k = 0; k < 12; ++k) dofs[k] = map_[6 * e + k];
+      tangent_.add_block(step_mass_[e], dofs);
+    }
+  }
   factored_dt_ = 0.0;  // the factors below are the mass matrix's, not a step tangent's
   if (!lu_.factorize(tangent_).ok)
     throw ConvergenceError(line_.name(), "initial acceleration", "the mass matrix is singular", "");
@@ -131,7 +154,6 @@ double HermiteLineStepper::residual_norm(const Eigen::VectorXd& residual, double
 StepOutcome HermiteLineStepper::attempt(const HermiteLineState& committed, double t, double dt,
                                         const EndMotions& ends_next, bool constant_acceleration,
                                         HermiteLineState& next) {
-  (void)t;
   const GeneralisedAlpha& s = scheme_;
   const int n = line_.dof_count();
   StepOutcome outcome;
@@ -159,10 +181,11 @@ StepOutcome HermiteLineStepper::attempt(const HermiteLineState& committed, doubl
       for (int e = 0; e < line_.element_count(); ++e) {
         for (int k = 0; k < 12; ++k) dofs[k] = map_[6 * e + k];
         // The structural mass is configuration-independent: assembled with its weight here.
-        block = mass_weight * line_.element_mass(e);
+        block = mass_weight * step_mass_[e];
         tangent_.add_block(block, dofs);
       }
     }
+    load_options_.time = t + dt;  // the force blend's r(q_{n+1}, v_{n+1}, t_{n+1})
     if (settings_.force_blend) {
       line_.evaluate_dynamic(q_next, next.v, load_options_, next.force, with_tangent ? &tangent_ : nullptr,
                              map_, weights);
@@ -171,12 +194,13 @@ StepOutcome HermiteLineStepper::attempt(const HermiteLineState& committed, doubl
       trial_q_ = (1.0 - s.alpha_f) * q_next + s.alpha_f * committed.q;
       v_work_ = (1.0 - s.alpha_f) * next.v + s.alpha_f * committed.v;
       // K at the blended state times d(q_alpha)/dq = 1 - alpha_f: the same weights.
+      load_options_.time = t + (1.0 - s.alpha_f) * dt;
       line_.evaluate_dynamic(trial_q_, v_work_, load_options_, force_work_, with_tangent ? &tangent_ : nullptr,
                              map_, weights);
       g_ = force_work_;
     }
     mixed_a_ = (1.0 - s.alpha_m) * next.a + s.alpha_m * committed.a;
-    line_.multiply_mass(mixed_a_, inertia_);
+    multiply_step_mass(mixed_a_, inertia_);
     g_ += inertia_;
   };
 
@@ -215,6 +239,7 @@ StepOutcome HermiteLineStepper::attempt(const HermiteLineState& committed, doubl
     }
     factored = true;
     factored_dt_ = dt;
+    ++factorisations_;
     for (int i = 0; i < n; ++i)
       if (map_[i] >= 0) g_free_[map_[i]] = g_[i];
     correction_ = g_free_;
@@ -245,11 +270,12 @@ StepOutcome HermiteLineStepper::attempt(const HermiteLineState& committed, doubl
 StepOutcome HermiteLineStepper::step(const HermiteLineState& committed, double t, double dt,
                                      const EndMotions& ends_next, HermiteLineState& next) {
   require_positive(dt, line_.name(), "time step");
+  if (!holding_interval_mass_) begin_step(committed, t);
   // The constant-acceleration predictor when the committed acceleration balances the committed
   // force over the translational free DOFs, ||M a_n + r_n|| <= 1/2 ||M a_n|| (force blend only).
   bool constant_acceleration = false;
   if (settings_.force_blend) {
-    line_.multiply_mass(committed.a, inertia_);
+    multiply_step_mass(committed.a, inertia_);
     double unbalanced = 0.0, inertial = 0.0;
     for (int i = 0; i < line_.dof_count(); ++i) {
       if (map_[i] < 0 || (i % 6) >= 3) continue;
@@ -288,12 +314,21 @@ HermiteAdvanceReport HermiteLineStepper::advance(HermiteLineState& state, double
                                                  const EndMotions& ends_start, const EndMotions& ends_next) {
   HermiteAdvanceReport report;
   HermiteLineState next = state;
+  // The start-of-interval added mass is held over the interval, subdivided or not.
+  begin_step(state, t);
+  holding_interval_mass_ = true;
+  struct Release {
+    bool& flag;
+    ~Release() { flag = false; }
+  } release{holding_interval_mass_};
   StepOutcome outcome = step(state, t, dt, ends_next, next);
   report.iterations = outcome.iterations;
   report.residual_norm = outcome.residual_norm;
   if (outcome.converged && !needs_subdivision(state, next)) {
     state = next;
     report.converged = true;
+    load_options_.time = t + dt;
+    line_.require_submerged(state.q, load_options_);
     return report;
   }
   // Re-advance the interval from its start as n substeps with the ends on one quintic.
@@ -313,6 +348,8 @@ HermiteAdvanceReport HermiteLineStepper::advance(HermiteLineState& state, double
     }
     if (completed) {
       state = current;
+      load_options_.time = t + dt;
+      line_.require_submerged(state.q, load_options_);
       report.converged = true;
       report.substeps = n;
       ++subdivided_intervals_;
@@ -332,7 +369,7 @@ Eigen::Matrix<double, 6, 1> HermiteLineStepper::end_forces(const HermiteLineStat
 
 Eigen::Matrix<double, 6, 1> HermiteLineStepper::end_reactions(const HermiteLineState& state) const {
   Eigen::VectorXd inertia(line_.dof_count());
-  line_.multiply_mass(state.a, inertia);
+  multiply_step_mass(state.a, inertia);
   const int last = 6 * (line_.node_count() - 1);
   Eigen::Matrix<double, 6, 1> out;
   out << -(state.force.segment<3>(0) + inertia.segment<3>(0)),

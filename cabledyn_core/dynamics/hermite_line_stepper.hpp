@@ -50,8 +50,9 @@ struct HermiteAdvanceReport {
 
 class HermiteLineStepper {
  public:
+  /// fluid: the field of the drag, fluid inertia and added mass (null: none of them).
   HermiteLineStepper(const line::HermiteLine& line, GeneralisedAlpha scheme,
-                     HermiteStepperSettings settings);
+                     HermiteStepperSettings settings, const env::FluidField* fluid = nullptr);
 
   /// Sets the end nodes to the prescribed motion, evaluates the force and solves the initial
   /// acceleration M_ff a_f = -(r_f + M_fp a_p) at time t.
@@ -75,15 +76,19 @@ class HermiteLineStepper {
   /// The line-end forces without the end nodes' inertia: -r at the end position DOFs.
   Eigen::Matrix<double, 6, 1> end_forces(const HermiteLineState& state) const;
 
-  /// Kinetic energy 1/2 v^T M v (J).
+  /// Kinetic energy 1/2 v^T M v of the structural mass (J).
   double kinetic_energy(const HermiteLineState& state) const;
 
   const line::HermiteLine& line() const noexcept { return line_; }
   long subdivided_intervals() const noexcept { return subdivided_intervals_; }
+  /// Tangent factorisations since construction (the benchmark's figure).
+  long factorisations() const noexcept { return factorisations_; }
   int largest_subdivision() const noexcept { return largest_subdivision_; }
 
  private:
   void set_ends(HermiteLineState& state, const EndMotions& ends) const;
+  void multiply_step_mass(const Eigen::VectorXd& x, Eigen::VectorXd& out) const;
+  void begin_step(const HermiteLineState& committed, double t);
   double force_scale(const HermiteLineState& committed, const Eigen::VectorXd& inertia) const;
   double residual_norm(const Eigen::VectorXd& residual, double scale) const;
   bool needs_subdivision(const HermiteLineState& from, const HermiteLineState& to) const;
@@ -100,6 +105,10 @@ class HermiteLineStepper {
   math::BandLu lu_;
   Eigen::VectorXd g_, g_free_, correction_, inertia_, mixed_a_, trial_q_, a_work_, v_work_, force_work_;
   line::HermiteStaticOptions load_options_;
+  const env::FluidField* fluid_{nullptr};
+  std::vector<line::Mat12> step_mass_;  // structural + added mass, held over a step
+  long factorisations_{0};
+  bool holding_interval_mass_{false};  // inside advance(): step() keeps the interval's mass
   double factored_dt_{0.0};  // the dt the factors in lu_ were built for (0: none usable)
   long subdivided_intervals_{0};
   int largest_subdivision_{1};

@@ -66,6 +66,7 @@ HermiteLine::HermiteLine(std::string name, const std::vector<HermiteSection>& se
     data.submerged_weight =
         (type.mass_per_length - environment_.water_density * area) * environment_.gravity;
     data.diameter = type.diameter;
+    data.hydro = {type.diameter, type.cd_normal, type.cd_tangential, type.ca_normal, type.ca_tangential};
     data.section = static_cast<int>(s);
     for (int k = 0; k < section.segments; ++k) {
       elements_.push_back(data);
@@ -179,9 +180,19 @@ void HermiteLine::evaluate_dynamic(const Eigen::VectorXd& q, const Eigen::Vector
     const Eigen::Vector3d weight(0.0, 0.0, -options.load_factor * element.submerged_weight);
     force.segment<12>(6 * e) +=
         forces.internal_force - hermite_uniform_load(element.params.unstretched_length, weight);
+    if (tangent) block = weights.stiffness * forces.stiffness + weights.damping * forces.damping;
+    if (options.fluid) {
+      const Vec12 qe = element_dofs(q, e);
+      const auto points = hermite_hydro_points(qe, element.params.unstretched_length);
+      std::array<env::FluidSample, kHermiteHydroPoints> samples;
+      for (int g = 0; g < kHermiteHydroPoints; ++g) samples[g] = options.fluid->sample(points[g], options.time);
+      const HermiteHydroLoads hydro = evaluate_hermite_hydro(
+          element.hydro, environment_.water_density, element.params.unstretched_length, qe, element_dofs(v, e), samples);
+      force.segment<12>(6 * e) -= hydro.force;
+      if (tangent) block -= weights.stiffness * hydro.d_force_dq + weights.damping * hydro.d_force_dv;
+    }
     if (tangent) {
       for (int k = 0; k < 12; ++k) dofs[k] = dof_map[6 * e + k];
-      block = weights.stiffness * forces.stiffness + weights.damping * forces.damping;
       tangent->add_block(block, dofs);
     }
   }
@@ -203,6 +214,35 @@ void HermiteLine::evaluate_dynamic(const Eigen::VectorXd& q, const Eigen::Vector
     }
   }
   if (options.nodal_loads) force -= *options.nodal_loads;
+}
+
+void HermiteLine::step_masses(const Eigen::VectorXd& q, const HermiteStaticOptions& options,
+                              std::vector<Mat12>& into) const {
+  into.resize(element_count());
+  for (int e = 0; e < element_count(); ++e) {
+    into[e] = element_mass_[e];
+    if (!options.fluid) continue;
+    const HermiteElementData& element = elements_[e];
+    const Vec12 qe = element_dofs(q, e);
+    const auto points = hermite_hydro_points(qe, element.params.unstretched_length);
+    std::array<env::FluidSample, kHermiteHydroPoints> samples;
+    for (int g = 0; g < kHermiteHydroPoints; ++g) samples[g] = options.fluid->sample(points[g], options.time);
+    into[e] += hermite_added_mass(element.hydro, environment_.water_density, element.params.unstretched_length, qe,
+                                  samples);
+  }
+}
+
+void HermiteLine::require_submerged(const Eigen::VectorXd& q, const HermiteStaticOptions& options) const {
+  if (!options.fluid) return;
+  for (int e = 0; e < element_count(); ++e) {
+    const auto points = hermite_hydro_points(element_dofs(q, e), elements_[e].params.unstretched_length);
+    for (const Eigen::Vector3d& point : points)
+      if (point.z() > options.fluid->sample(point, options.time).surface_z)
+        throw AdmissibilityError(name_, "element " + std::to_string(e + 1) + " at t = " + format_value(options.time),
+                                 "pierces the free surface: the Hermite buoyancy recovery over dry intervals is "
+                                 "not built yet",
+                                 format_value(point.z()));
+  }
 }
 
 void HermiteLine::multiply_mass(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> out) const {

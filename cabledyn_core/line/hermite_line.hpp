@@ -17,7 +17,9 @@
 #include <Eigen/Core>
 
 #include "cabledyn_core/env/environment.hpp"
+#include "cabledyn_core/env/fluid_field.hpp"
 #include "cabledyn_core/line/hermite_element.hpp"
+#include "cabledyn_core/line/hermite_hydro.hpp"
 #include "cabledyn_core/line/tension_line.hpp"
 #include "cabledyn_core/math/band_matrix.hpp"
 
@@ -42,6 +44,7 @@ struct HermiteElementData {
   HermiteElementParams params;
   double submerged_weight{0.0};  ///< w = (rho_A - rho A) g, N per unstretched m (+ down)
   double diameter{0.0};          ///< m
+  load::HydroCoefficients hydro;
   int section{0};
 };
 
@@ -54,6 +57,10 @@ struct HermiteStaticOptions {
   /// Prescribed nodal loads (6 n: force on r, generalised force on m), added to f_ext
   /// unscaled; null for none.
   const Eigen::VectorXd* nodal_loads{nullptr};
+  /// The fluid of the dynamic loads (drag, fluid inertia), sampled at each element's three
+  /// Gauss points at `time`; null: no hydrodynamic loads (vacuum-like, or a statics).
+  const env::FluidField* fluid{nullptr};
+  double time{0.0};
 };
 
 class HermiteLine {
@@ -103,6 +110,16 @@ class HermiteLine {
                         const HermiteStaticOptions& options, Eigen::Ref<Eigen::VectorXd> force,
                         math::BandMatrix* tangent, std::span<const int> dof_map,
                         const TangentWeights& weights) const;
+
+  /// Element masses for a step: the structural mass plus the consistent added mass at q with
+  /// the fluid of options at options.time (structural only without a fluid). into gets one
+  /// block per element (resized once).
+  void step_masses(const Eigen::VectorXd& q, const HermiteStaticOptions& options,
+                   std::vector<Mat12>& into) const;
+  /// The first hydrodynamic Gauss point above the local surface as (element, time) in the
+  /// message of an AdmissibilityError: the Hermite buoyancy recovery over dry intervals is not
+  /// built, so a surface-piercing cable is refused by name. No fluid: nothing to check.
+  void require_submerged(const Eigen::VectorXd& q, const HermiteStaticOptions& options) const;
 
   /// The consistent mass of element e (computed once, at meshing).
   const Mat12& element_mass(int e) const { return element_mass_[e]; }

@@ -21,7 +21,7 @@ using Eigen::Vector3d;
 constexpr double kPi = std::numbers::pi;
 
 struct Beam {
-  double length{10.0}, ei{1.0e4}, ea{1.0e6}, diameter{0.1};
+  double length{10.0}, ei{1.0e4}, ea{1.0e6}, diameter{0.1}, ca_normal{0.0};
   int elements{20};
   // Weightless in effect: the mass equals the displaced water, so w = 0 with the mass kept.
   double mass_per_length() const { return 1025.0 * 0.25 * kPi * diameter * diameter; }
@@ -31,6 +31,7 @@ struct Beam {
     s.type.diameter = diameter;
     s.type.mass_per_length = mass_per_length();
     s.type.axial_stiffness = ea;
+    s.type.ca_normal = ca_normal;
     s.bending_stiffness = ei;
     s.length = length;
     s.segments = elements;
@@ -66,12 +67,13 @@ struct VibrationRun {
 };
 
 VibrationRun vibrate(const line::HermiteLine& line, double stretch, double delta, double dt, double duration,
-            double rho_inf) {
+                     double rho_inf, const env::FluidField* fluid = nullptr, double depth = 0.0) {
   dynamics::HermiteStepperSettings settings;
-  dynamics::HermiteLineStepper stepper(line, dynamics::GeneralisedAlpha::from_rho_inf(rho_inf), settings);
+  dynamics::HermiteLineStepper stepper(line, dynamics::GeneralisedAlpha::from_rho_inf(rho_inf), settings, fluid);
   dynamics::HermiteLineState state = first_mode(line, stretch, delta);
+  for (int i = 0; i < line.node_count(); ++i) state.q[6 * i + 2] -= depth;
   const double L = line.unstretched_length();
-  const dynamics::EndMotions ends = held(Vector3d::Zero(), Vector3d((1 + stretch) * L, 0, 0));
+  const dynamics::EndMotions ends = held(Vector3d(0, 0, -depth), Vector3d((1 + stretch) * L, 0, -depth));
   stepper.initialize(state, ends, 0.0);
   auto energy = [&](const dynamics::HermiteLineState& s) {
     line::HermiteStaticOptions options;
@@ -83,7 +85,7 @@ VibrationRun vibrate(const line::HermiteLine& line, double stretch, double delta
   const int steps = static_cast<int>(std::lround(duration / dt));
   for (int k = 0; k <= steps; ++k) {
     run.time.push_back(k * dt);
-    run.midspan.push_back(state.q[6 * mid + 2]);
+    run.midspan.push_back(state.q[6 * mid + 2] + depth);
     run.energy_drift = std::max(run.energy_drift, std::abs(energy(state) - e0) / e0);
     if (k == steps) break;
     const auto report = stepper.advance(state, k * dt, dt, ends, ends);
@@ -111,6 +113,21 @@ TEST(HermiteDynamics, PinnedBeamFirstFrequencyMatchesEulerBernoulli) {
   const double omega = std::pow(kPi / beam.length, 2) * std::sqrt(beam.ei / beam.mass_per_length());
   const double exact = 2 * kPi / omega;
   const VibrationRun run = vibrate(line, 0.0, 1e-3, exact / 100, 3.2 * exact, 1.0);
+  const double measured = period(run);
+  EXPECT_NEAR(measured, exact, 0.005 * exact);
+  RecordProperty("period_relative_error", std::to_string((measured - exact) / exact));
+}
+
+TEST(HermiteDynamics, AddedMassLowersThePinnedBeamFrequencyAsTheClosedFormSays) {
+  // Submerged 20 m in still water, Ca_n = 1, no drag: omega = (pi/L)^2 sqrt(EI / (rho_A + rho A Ca_n)).
+  Beam beam;
+  beam.ca_normal = 1.0;
+  const line::HermiteLine line = beam.make();
+  const double added = 1025.0 * 0.25 * kPi * beam.diameter * beam.diameter * beam.ca_normal;
+  const double omega = std::pow(kPi / beam.length, 2) * std::sqrt(beam.ei / (beam.mass_per_length() + added));
+  const double exact = 2 * kPi / omega;
+  const env::StillWater water;
+  const VibrationRun run = vibrate(line, 0.0, 1e-3, exact / 100, 3.2 * exact, 1.0, &water, 20.0);
   const double measured = period(run);
   EXPECT_NEAR(measured, exact, 0.005 * exact);
   RecordProperty("period_relative_error", std::to_string((measured - exact) / exact));
@@ -233,7 +250,8 @@ TEST(HermiteDynamics, QuinticTrajectoryMatchesItsEndsAndDifferentiatesExactly) {
 TEST(HermiteDynamics, LazyWaveStaysAtItsStaticEquilibrium) {
   // The Gulf of Mexico 80 m lazy wave (the original's lozon_gomex80_power_cable.dat, every
   // NumSegs halved) held at both ends from its static equilibrium: end tensions constant to
-  // 1e-6 relative over 100 s at dt = 0.1 s (no transient: the dynamics start at rest in balance).
+  // 1e-6 relative over 100 s at dt = 0.1 s in still water (drag and added mass on; no transient:
+  // the dynamics start at rest in balance).
   auto section = [](const char* name, double d, double mass, double length, int segments) {
     line::HermiteSection s;
     s.type.name = name;
@@ -253,7 +271,8 @@ TEST(HermiteDynamics, LazyWaveStaysAtItsStaticEquilibrium) {
                                environment);
   const Vector3d a(5, 0, -14), b(125, 0, -80);
   const statics::HermiteCableStatics statics = statics::solve_hermite_cable_statics(line, a, b);
-  dynamics::HermiteLineStepper stepper(line, dynamics::GeneralisedAlpha::from_rho_inf(0.4), {});
+  const env::StillWater water;
+  dynamics::HermiteLineStepper stepper(line, dynamics::GeneralisedAlpha::from_rho_inf(0.4), {}, &water);
   dynamics::HermiteLineState state;
   state.q = statics.q;
   state.v.setZero(line.dof_count());

@@ -1,0 +1,85 @@
+// Benchmark: the Gulf of Mexico 80 m lazy-wave power cable (Lozon et al. 2025, the original's
+// lozon_gomex80_power_cable.dat with its sections meshed into about 100 and 400 elements) under
+// a 3 m, 12 s heave of its hang-off, z_A(t) = z_0 - 3 (1 - cos(2 pi t / 12)) m, at dt = 0.05 s,
+// in still water (drag, added mass). One benchmark iteration is one step; the counters give
+// the Newton iterations and tangent factorisations per step and the real-time factor.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "cabledyn_core/dynamics/hermite_line_stepper.hpp"
+#include "cabledyn_core/statics/hermite_cable_statics.hpp"
+
+namespace {
+
+using namespace cabledyn;
+
+line::HermiteSection section(const char* name, double diameter, double mass, double length, int segments) {
+  line::HermiteSection s;
+  s.type.name = name;
+  s.type.diameter = diameter;
+  s.type.mass_per_length = mass;
+  s.type.axial_stiffness = 4.69e8;
+  s.type.cd_normal = 1.2;
+  s.type.cd_tangential = 0.1;
+  s.type.ca_normal = 1.0;
+  s.bending_stiffness = 1.99e4;
+  s.length = length;
+  s.segments = segments;
+  return s;
+}
+
+void HeaveLazyWave(benchmark::State& bench) {
+  const int elements = static_cast<int>(bench.range(0));
+  // The deck's 448/320/256 split scaled to the element count.
+  const int bare_a = elements * 448 / 1024, buoy = elements * 320 / 1024, bare_b = elements - bare_a - buoy;
+  env::Environment environment;
+  environment.water_depth = 80.0;
+  const line::HermiteLine line("line 1",
+                               {section("bare", 0.160, 36.70, 68.114, bare_a), section("buoy", 0.290, 59.53, 50.0, buoy),
+                                section("bare", 0.160, 36.70, 52.101, bare_b)},
+                               environment);
+  const Eigen::Vector3d hang_off(5.0, 0.0, -14.0), anchor(125.0, 0.0, -80.0);
+  const auto statics = statics::solve_hermite_cable_statics(line, hang_off, anchor);
+  const env::StillWater water;
+  dynamics::HermiteLineStepper stepper(line, dynamics::GeneralisedAlpha::from_rho_inf(0.4), {}, &water);
+  dynamics::HermiteLineState state;
+  state.q = statics.q;
+  state.v.setZero(line.dof_count());
+  const double dt = 0.05, omega = 2.0 * std::numbers::pi / 12.0, amplitude = 3.0;
+  auto ends_at = [&](double t) {
+    dynamics::EndMotions ends;
+    ends.a.position = hang_off - Eigen::Vector3d(0, 0, amplitude * (1.0 - std::cos(omega * t)));
+    ends.a.velocity = Eigen::Vector3d(0, 0, -amplitude * omega * std::sin(omega * t));
+    ends.a.acceleration = Eigen::Vector3d(0, 0, -amplitude * omega * omega * std::cos(omega * t));
+    ends.b.position = anchor;
+    return ends;
+  };
+  stepper.initialize(state, ends_at(0.0), 0.0);
+  double t = 0.0;
+  long iterations = 0, steps = 0;
+  const long factorisations_before = stepper.factorisations();
+  for (auto _ : bench) {
+    const auto report = stepper.advance(state, t, dt, ends_at(t), ends_at(t + dt));
+    if (!report.converged) {
+      bench.SkipWithError("a step did not converge");
+      break;
+    }
+    iterations += report.iterations;
+    ++steps;
+    t += dt;
+  }
+  bench.counters["elements"] = line.element_count();
+  bench.counters["newton_per_step"] = static_cast<double>(iterations) / static_cast<double>(std::max(steps, 1L));
+  bench.counters["factorisations_per_step"] =
+      static_cast<double>(stepper.factorisations() - factorisations_before) / static_cast<double>(std::max(steps, 1L));
+  bench.counters["simulated_s"] = t;
+  bench.counters["subdivided_intervals"] = static_cast<double>(stepper.subdivided_intervals());
+  bench.counters["realtime_factor"] = benchmark::Counter(t, benchmark::Counter::kIsRate);
+}
+
+// 480 steps = 24 s, two heave periods.
+BENCHMARK(HeaveLazyWave)->Arg(100)->Arg(400)->Iterations(480)->Unit(benchmark::kMicrosecond);
+
+}  // namespace

@@ -325,10 +325,11 @@ HermiteAdvanceReport HermiteLineStepper::advance(HermiteLineState& state, double
   report.iterations = outcome.iterations;
   report.residual_norm = outcome.residual_norm;
   if (outcome.converged && !needs_subdivision(state, next)) {
+    load_options_.time = t + dt;
+    line_.require_submerged(next.q, load_options_);
+    audit_tension(next, t + dt);
     state = next;
     report.converged = true;
-    load_options_.time = t + dt;
-    line_.require_submerged(state.q, load_options_);
     return report;
   }
   // Re-advance the interval from its start as n substeps with the ends on one quintic.
@@ -347,9 +348,10 @@ HermiteAdvanceReport HermiteLineStepper::advance(HermiteLineState& state, double
       if (completed) std::swap(current, trial);
     }
     if (completed) {
-      state = current;
       load_options_.time = t + dt;
-      line_.require_submerged(state.q, load_options_);
+      line_.require_submerged(current.q, load_options_);
+      audit_tension(current, t + dt);
+      state = current;
       report.converged = true;
       report.substeps = n;
       ++subdivided_intervals_;
@@ -358,6 +360,20 @@ HermiteAdvanceReport HermiteLineStepper::advance(HermiteLineState& state, double
     }
   }
   return report;
+}
+
+void HermiteLineStepper::audit_tension(const HermiteLineState& state, double t) {
+  if (settings_.tensile_safety == TensileSafety::kOff) return;
+  const line::HermiteLine::TensileAudit audit = line_.tensile_audit(state.q, settings_.tensile_strain_tolerance);
+  if (!audit.compressed) return;
+  if (settings_.tensile_safety == TensileSafety::kError)
+    throw AdmissibilityError(line_.name(), "element " + std::to_string(audit.centre_element + 1) + " at t = " + format_value(t),
+                             "is in axial compression (tensile_safety): three-element mean force " +
+                                 format_value(audit.mean_force) + " N below the threshold " +
+                                 format_value(audit.threshold) + " N; the step is rejected",
+                             format_value(audit.mean_force));
+  if (!worst_tensile_.occurred || audit.mean_force - audit.threshold < worst_tensile_.mean_force - worst_tensile_.threshold)
+    worst_tensile_ = {true, t, audit.centre_element, audit.mean_force, audit.threshold};
 }
 
 Eigen::Matrix<double, 6, 1> HermiteLineStepper::end_forces(const HermiteLineState& state) const {

@@ -29,10 +29,24 @@ struct HermiteLineState {
   Eigen::VectorXd q, v, a, force;
 };
 
+/// tensile_safety: off, warn (commit and report the worst event) or error (reject the step).
+enum class TensileSafety { kOff, kWarn, kError };
+
+/// The worst compression event the tensile audit saw in warn mode.
+struct TensileEvent {
+  bool occurred{false};
+  double time{0.0};        ///< s, end of the step
+  int centre_element{-1};  ///< 0-based
+  double mean_force{0.0};  ///< N, the three-element mean
+  double threshold{0.0};   ///< N
+};
+
 struct HermiteStepperSettings {
   NewtonSettings newton;          ///< dynamic_solver: tolerances, iterations, backtracks
   bool force_blend{true};         ///< alpha_force_blend
   int max_substeps{1024};         ///< recovery_max_substeps (4 .. 65536)
+  TensileSafety tensile_safety{TensileSafety::kOff};
+  double tensile_strain_tolerance{2e-6};
 };
 
 /// The quintic (C^2) trajectory through position, velocity and acceleration at both ends of an
@@ -81,6 +95,8 @@ class HermiteLineStepper {
 
   const line::HermiteLine& line() const noexcept { return line_; }
   long subdivided_intervals() const noexcept { return subdivided_intervals_; }
+  /// The worst compression the tensile audit reported in warn mode (the run summary's).
+  const TensileEvent& worst_tensile_event() const noexcept { return worst_tensile_; }
   /// Tangent factorisations since construction (the benchmark's figure).
   long factorisations() const noexcept { return factorisations_; }
   int largest_subdivision() const noexcept { return largest_subdivision_; }
@@ -108,6 +124,8 @@ class HermiteLineStepper {
   const env::FluidField* fluid_{nullptr};
   std::vector<line::Mat12> step_mass_;  // structural + added mass, held over a step
   long factorisations_{0};
+  TensileEvent worst_tensile_;
+  void audit_tension(const HermiteLineState& state, double t);
   bool holding_interval_mass_{false};  // inside advance(): step() keeps the interval's mass
   double factored_dt_{0.0};  // the dt the factors in lu_ were built for (0: none usable)
   long subdivided_intervals_{0};

@@ -311,4 +311,28 @@ std::vector<double> HermiteLine::element_mean_axial_force(const Eigen::VectorXd&
   return force;
 }
 
+HermiteLine::TensileAudit HermiteLine::tensile_audit(const Eigen::VectorXd& q, double strain_tolerance) const {
+  const std::vector<double> mean = element_mean_axial_force(q);
+  TensileAudit audit;
+  double worst_margin = HUGE_VAL;
+  for (int e = 0; e < element_count(); ++e) {
+    double force = 0.0, stiffness = 0.0, length = 0.0;
+    for (int k = std::max(0, e - 1); k <= std::min(element_count() - 1, e + 1); ++k) {
+      const double L0 = elements_[k].params.unstretched_length;
+      force += mean[k] * L0;
+      stiffness += elements_[k].params.axial_stiffness * L0;
+      length += L0;
+    }
+    const double window_mean = force / length, threshold = -strain_tolerance * stiffness / length;
+    if (window_mean - threshold < worst_margin) {
+      worst_margin = window_mean - threshold;
+      audit.centre_element = e;
+      audit.mean_force = window_mean;
+      audit.threshold = threshold;
+    }
+  }
+  audit.compressed = worst_margin < 0.0;
+  return audit;
+}
+
 }  // namespace cabledyn::line

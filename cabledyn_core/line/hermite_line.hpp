@@ -139,6 +139,17 @@ class HermiteLine {
   /// Curvature at each node (1/m): the larger of the one-sided values of its two elements
   /// (the Hermite centreline is C^1, its curvature may jump at a node).
   std::vector<double> node_curvature(const Eigen::VectorXd& q) const;
+  /// The tensile audit of a state (spec "Linear elasticity", tensile audit): the element-mean
+  /// axial force averaged over each element and its two neighbours weighted by length (one
+  /// neighbour at a line end), against -tolerance x the same elements' length-weighted EA.
+  struct TensileAudit {
+    bool compressed{false};   ///< some three-element mean is below its threshold
+    int centre_element{-1};   ///< 0-based centre of the worst mean
+    double mean_force{0.0};   ///< the worst (least) three-element mean, N
+    double threshold{0.0};    ///< -tolerance x EA of that window, N
+  };
+  TensileAudit tensile_audit(const Eigen::VectorXd& q, double strain_tolerance) const;
+
   /// Element-mean axial force of each element (N): the three-point Gauss mean of the signed
   /// resultant EA (|r'| - 1), the force that enters equilibrium (spec "Linear elasticity").
   std::vector<double> element_mean_axial_force(const Eigen::VectorXd& q) const;

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cabledyn_core/base/errors.hpp"
 #include "cabledyn_core/dynamics/hermite_line_stepper.hpp"
 #include "cabledyn_core/line/hermite_line.hpp"
 #include "cabledyn_core/statics/hermite_cable_statics.hpp"
@@ -291,6 +292,44 @@ TEST(HermiteDynamics, LazyWaveStaysAtItsStaticEquilibrium) {
   EXPECT_LT(worst_b, 1e-6);
   RecordProperty("end_tension_change_A", std::to_string(worst_a));
   RecordProperty("end_tension_change_B", std::to_string(worst_b));
+}
+
+}  // namespace
+}  // namespace cabledyn
+
+namespace cabledyn {
+namespace {
+
+TEST(HermiteDynamics, TensileAuditRejectsOrReportsACompressedSpan) {
+  // A straight beam pinned with its chord 1e-4 short: a uniform compression EA * 1e-4 = 100 N,
+  // below its Euler load (987 N), so it stays straight; the threshold is 2e-6 EA = 2 N.
+  const Beam beam;
+  const line::HermiteLine line = beam.make();
+  const double shortening = -1e-4;
+  auto run_one_step = [&](dynamics::TensileSafety mode, double stretch) {
+    dynamics::HermiteStepperSettings settings;
+    settings.tensile_safety = mode;
+    dynamics::HermiteLineStepper stepper(line, dynamics::GeneralisedAlpha::from_rho_inf(0.4), settings);
+    dynamics::HermiteLineState state = first_mode(line, stretch, 0.0);
+    const dynamics::EndMotions ends = held(Vector3d::Zero(), Vector3d((1 + stretch) * beam.length, 0, 0));
+    stepper.initialize(state, ends, 0.0);
+    stepper.advance(state, 0.0, 0.05, ends, ends);
+    return stepper.worst_tensile_event();
+  };
+  try {
+    run_one_step(dynamics::TensileSafety::kError, shortening);
+    FAIL() << "the compressed step was accepted";
+  } catch (const AdmissibilityError& e) {
+    EXPECT_NE(std::string(e.what()).find("beam: element"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("tensile_safety"), std::string::npos) << e.what();
+  }
+  const dynamics::TensileEvent warned = run_one_step(dynamics::TensileSafety::kWarn, shortening);
+  EXPECT_TRUE(warned.occurred);
+  EXPECT_NEAR(warned.mean_force, beam.ea * shortening, 1e-3 * beam.ea * std::abs(shortening));
+  EXPECT_NEAR(warned.threshold, -2e-6 * beam.ea, 1e-12);
+  EXPECT_NEAR(warned.time, 0.05, 1e-15);
+  EXPECT_FALSE(run_one_step(dynamics::TensileSafety::kOff, shortening).occurred);
+  EXPECT_FALSE(run_one_step(dynamics::TensileSafety::kError, 1e-4).occurred);  // in tension: passes
 }
 
 }  // namespace

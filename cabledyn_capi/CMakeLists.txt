@@ -2,7 +2,12 @@
 # exported (hidden visibility plus a version script).
 add_library(cabledyn SHARED
   capi_lifecycle.cpp
-  capi_guard.cpp)
+  capi_guard.cpp
+  capi_session.cpp
+  capi_init.cpp
+  capi_step.cpp
+  capi_queries.cpp
+  capi_checkpoint.cpp)
 add_library(CableDyn::cabledyn ALIAS cabledyn)
 target_include_directories(cabledyn PUBLIC
   "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>"

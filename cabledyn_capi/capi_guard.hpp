@@ -9,17 +9,19 @@
 
 #include "cabledyn/CableDyn_CAPI.h"
 #include "cabledyn_core/base/message_sink.hpp"
+#include "capi_session.hpp"
 
 namespace cabledyn::capi {
 
-/// What a C handle points to. The model itself arrives with the model issue; the handle
-/// already owns its message sink and last-error text.
+/// What a C handle points to: its message sink, its last-error text and, once an Init call
+/// succeeded, the session (model and coupled layout).
 struct Handle {
   static constexpr unsigned kMagic = 0xCAB1ED00u;
   unsigned magic = kMagic;
   bool initialized = false;
   std::string last_error;
   MessageSink messages;
+  std::unique_ptr<Session> session;
 };
 
 /// The handle if it is live (created and not yet closed), else nullptr.

@@ -94,6 +94,7 @@ int Model::point_index(int id) const {
 }
 
 dynamics::EndMotion Model::point_motion(int index, double t) const {
+  if (host_motion_.active()) return host_motion_.at(static_cast<std::size_t>(index), t, time_);
   const PointSpec& point = spec_.points[index];
   if (point.kind != PointKind::kFixed && !motion_.empty()) return motion_.at(point.id, t);
   return {point.position, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
@@ -142,16 +143,24 @@ void Model::advance(double dt) {
   require_positive(dt, spec_.name, "time step");
   const double t = time_;
   last_iterations_ = 0;
+  last_max_iterations_ = 0;
+  last_converged_ = true;
   for (auto& runtime : lines_) {
     dynamics::assign_state(runtime->committed, runtime->trial);
     const dynamics::AdvanceReport report = runtime->stepper->advance(
         runtime->trial, t, dt, end_motions(*runtime, t), end_motions(*runtime, t + dt));
     last_iterations_ += report.iterations;
+    last_max_iterations_ = std::max(last_max_iterations_, report.iterations);
+    last_converged_ = last_converged_ && report.converged;
     // Nothing commits unless every line converged: the committed states are untouched here.
-    dynamics::require_converged(report, line_name(runtime->spec.id), t, dt);
+    // A soft non-convergence commits its best iterate only if that iterate is finite.
+    const dynamics::TensionLineState& best = runtime->trial;
+    const bool finite = best.q.allFinite() && best.v.allFinite() && best.a.allFinite();
+    if (!commit_unconverged_ || !finite) dynamics::require_converged(report, line_name(runtime->spec.id), t, dt);
   }
   for (auto& runtime : lines_) std::swap(runtime->committed, runtime->trial);
   time_ = t + dt;
+  if (host_motion_.active()) host_motion_.commit();
   refresh_results();
 }
 
@@ -167,6 +176,13 @@ void Model::refresh_results() {
     point_results_[runtime.point_a].force += result.end_force.head<3>();
     point_results_[runtime.point_b].force += result.end_force.tail<3>();
   }
+}
+
+// ---- Access for host coupling and checkpoints (model.hpp) ----
+dynamics::TensionLineState& Model::committed_state(int k) { return lines_.at(k)->committed; }
+dynamics::TensionLineStepper& Model::stepper(int k) { return *lines_.at(k)->stepper; }
+const env::FluidField* Model::dynamic_fluid() const noexcept {
+  return spec_.sea ? spec_.sea.get() : (spec_.current ? &*spec_.current : nullptr);
 }
 
 dynamics::RecoveryStats Model::recovery_stats() const {

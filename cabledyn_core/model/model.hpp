@@ -14,6 +14,7 @@
 #include "cabledyn_core/base/message_sink.hpp"
 #include "cabledyn_core/dynamics/tension_line_stepper.hpp"
 #include "cabledyn_core/line/tension_line.hpp"
+#include "cabledyn_core/model/host_motion.hpp"
 #include "cabledyn_core/model/model_spec.hpp"
 #include "cabledyn_core/model/prescribed_motion.hpp"
 #include "cabledyn_core/statics/tension_line_statics.hpp"
@@ -72,6 +73,28 @@ class Model {
   /// Newton iterations of the last step, summed over the lines.
   int last_step_iterations() const noexcept { return last_iterations_; }
 
+  // ---- Host coupling and checkpoints (the C ABI). The logic is in model/host_motion.*,
+  // model/model_checkpoint.* and model/coupled_derivatives.*; these members give it access.
+  /// Host-set point motion; once activated it replaces the spec's positions and motionFile
+  /// for every point (statics use the committed motion, advance() steps to the targets).
+  HostMotion& host_motion() noexcept { return host_motion_; }
+  const HostMotion& host_motion() const noexcept { return host_motion_; }
+  /// When on, a step whose recovery could not converge commits its best iterate (the C ABI's
+  /// soft non-convergence) instead of throwing; last_step_converged() tells which happened.
+  void set_commit_unconverged(bool on) noexcept { commit_unconverged_ = on; }
+  bool last_step_converged() const noexcept { return last_converged_; }
+  /// Largest Newton iteration count of one line in the last step.
+  int last_step_max_iterations() const noexcept { return last_max_iterations_; }
+  /// Line k's committed state, its stepper and the fluid its dynamics read (null: still
+  /// water). A caller that changes the state calls refresh() (or start_dynamics()) after it.
+  dynamics::TensionLineState& committed_state(int k);
+  dynamics::TensionLineStepper& stepper(int k);
+  const env::FluidField* dynamic_fluid() const noexcept;
+  /// Restores the model time of a checkpoint (the committed state is set line by line).
+  void set_time(double t) noexcept { time_ = t; }
+  /// Re-evaluates lines() and points() from the committed state.
+  void refresh() { refresh_results(); }
+
  private:
   struct LineRuntime;
   dynamics::EndMotions end_motions(const LineRuntime& line, double t) const;
@@ -86,6 +109,10 @@ class Model {
   std::vector<PointResult> point_results_;
   double time_{0.0};
   int last_iterations_{0};
+  HostMotion host_motion_;
+  bool commit_unconverged_{false};
+  bool last_converged_{true};
+  int last_max_iterations_{0};
 };
 
 }  // namespace cabledyn::model

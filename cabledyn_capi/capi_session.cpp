@@ -1,0 +1,87 @@
+#include "capi_session.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "cabledyn_core/base/errors.hpp"
+#include "cabledyn_core/model/model_checkpoint.hpp"
+#include "capi_entry.hpp"
+
+namespace cabledyn::capi {
+
+void require_finite_array(const double* data, int count, const char* function, const char* name) {
+  for (int k = 0; k < count; ++k)
+    if (!std::isfinite(data[k]))
+      throw InputError(function, std::string(name) + "[" + std::to_string(k) + "]", "is not finite",
+                       format_value(data[k]));
+}
+
+void require_finite_output(const double* data, long long count, const char* function, const char* name) {
+  for (long long k = 0; k < count; ++k)
+    if (!std::isfinite(data[k]))
+      throw ConvergenceError(function, std::string(name) + "[" + std::to_string(k) + "]",
+                             "evaluated to a non-finite value", format_value(data[k]));
+}
+
+std::unique_ptr<Session> make_session(std::unique_ptr<model::Model> model) {
+  auto session = std::make_unique<Session>();
+  const auto& points = model->points();
+  const auto& spec = model->spec();
+  std::vector<bool> attached(points.size(), false);
+  for (const model::LineSpec& line : spec.lines) {
+    attached[model->point_index(line.end_a_point)] = true;
+    attached[model->point_index(line.end_b_point)] = true;
+  }
+  session->block_of_point.assign(points.size(), -1);
+  for (std::size_t k = 0; k < points.size(); ++k)
+    if (attached[k]) {
+      session->block_of_point[k] = static_cast<int>(session->coupled_points.size());
+      session->coupled_points.push_back(static_cast<int>(k));
+    }
+  session->lines_by_id.resize(model->lines().size());
+  std::iota(session->lines_by_id.begin(), session->lines_by_id.end(), 0);
+  std::sort(session->lines_by_id.begin(), session->lines_by_id.end(),
+            [&](int a, int b) { return model->lines()[a].id < model->lines()[b].id; });
+  session->point_fluid = env::HostFluidField(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k) session->point_fluid.publish_point(k, points[k].motion.position);
+  session->model = std::move(model);
+  return session;
+}
+
+void apply_coupled_motion(Session& session, const double* q, const double* v, const double* a) {
+  model::Model& model = *session.model;
+  const std::vector<std::uint8_t> before = model::save_state(model);
+  try {
+    for (std::size_t block = 0; block < session.coupled_points.size(); ++block) {
+      dynamics::EndMotion motion;
+      for (int c = 0; c < 3; ++c) {
+        motion.position[c] = q[3 * block + c];
+        motion.velocity[c] = v[3 * block + c];
+        motion.acceleration[c] = a[3 * block + c];
+      }
+      model.host_motion().set_current(static_cast<std::size_t>(session.coupled_points[block]), motion);
+    }
+    model.start_dynamics();  // ends at the new motion, interior accelerations re-solved
+  } catch (...) {
+    model::restore_state(model, before);
+    throw;
+  }
+}
+
+void coupled_loads(Session& session, double* loads) {
+  model::Model& model = *session.model;
+  const int n = session.coupled_dof_count();
+  std::fill(loads, loads + n, 0.0);
+  for (int k = 0; k < static_cast<int>(model.lines().size()); ++k) {
+    const Eigen::Matrix<double, 6, 1> reaction = model.stepper(k).end_reactions(model.committed_state(k), model.time());
+    const model::LineSpec& line = model.spec().lines[k];
+    const int blocks[2] = {session.block_of_point[model.point_index(line.end_a_point)],
+                           session.block_of_point[model.point_index(line.end_b_point)]};
+    for (int end = 0; end < 2; ++end)
+      for (int c = 0; c < 3; ++c) loads[3 * blocks[end] + c] += reaction[3 * end + c];
+  }
+  require_finite_output(loads, n, "coupled loads", "coupled_loads");
+}
+
+}  // namespace cabledyn::capi

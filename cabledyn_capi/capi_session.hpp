@@ -1,0 +1,46 @@
+// What an initialised C handle holds: the model, the coupled-DOF layout of the ABI (one xyz
+// block per deck point attached to a line end, in POINTS order) and the host's point fluid
+// fields. Plain C++; the extern "C" functions over it are in capi_*.cpp.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cabledyn_core/env/host_fluid.hpp"
+#include "cabledyn_core/model/model.hpp"
+
+namespace cabledyn::capi {
+
+struct Session {
+  std::unique_ptr<model::Model> model;
+  /// Point index (into model->points()) of each coupled xyz block, in block order.
+  std::vector<int> coupled_points;
+  /// Block of each point, or -1 for a point no line end is attached to.
+  std::vector<int> block_of_point;
+  /// Line indices (into model->lines()) in ascending deck id: the object-query order.
+  std::vector<int> lines_by_id;
+  /// Host point fluid fields (CableDyn_UpdatePointFluidFields), one sample per deck point,
+  /// and their density (0: point hydrodynamics off).
+  env::HostFluidField point_fluid;
+  double fluid_density{0.0};
+
+  int coupled_dof_count() const noexcept { return 3 * static_cast<int>(coupled_points.size()); }
+  int point_count() const noexcept { return static_cast<int>(model->points().size()); }
+};
+
+/// A session over a model whose statics and initial accelerations are solved: host motion
+/// activated at the points' positions, soft non-convergence committed, layout built.
+std::unique_ptr<Session> make_session(std::unique_ptr<model::Model> model);
+
+/// Sets every coupled block's committed motion to (q, v, a) and re-solves the interior
+/// accelerations at the model time (UpdateStates); atomic: on any failure the model is
+/// restored as it was and the error rethrown.
+void apply_coupled_motion(Session& session, const double* q, const double* v, const double* a);
+
+/// The loads of the committed state at the coupled DOFs (n = coupled_dof_count()), summed
+/// over the lines attached to each point. Throws ConvergenceError naming the DOF if one is
+/// not finite.
+void coupled_loads(Session& session, double* loads);
+
+}  // namespace cabledyn::capi

@@ -1,0 +1,204 @@
+#include "cabledyn_core/model/model_checkpoint.hpp"
+
+#include <bit>
+#include <cstring>
+#include <string>
+
+#include "cabledyn_core/base/errors.hpp"
+#include "cabledyn_core/dynamics/line_state_io.hpp"
+
+namespace cabledyn::model {
+namespace {
+
+constexpr std::uint8_t kMagic[4] = {'C', 'D', 'C', 'K'};
+constexpr std::size_t kHeaderSize = 40;
+constexpr std::size_t kChecksumSize = 8;
+constexpr int kValuesPerPoint = 9;
+const char* const kObject = "checkpoint";
+
+void put_u32(std::uint32_t value, std::vector<std::uint8_t>& out) {
+  for (int k = 0; k < 4; ++k) out.push_back(static_cast<std::uint8_t>(value >> (8 * k)));
+}
+void put_u64(std::uint64_t value, std::vector<std::uint8_t>& out) {
+  for (int k = 0; k < 8; ++k) out.push_back(static_cast<std::uint8_t>(value >> (8 * k)));
+}
+void put_f64(double value, std::vector<std::uint8_t>& out) { put_u64(std::bit_cast<std::uint64_t>(value), out); }
+
+std::uint32_t get_u32(const std::uint8_t* p) {
+  std::uint32_t value = 0;
+  for (int k = 0; k < 4; ++k) value |= static_cast<std::uint32_t>(p[k]) << (8 * k);
+  return value;
+}
+std::uint64_t get_u64(const std::uint8_t* p) {
+  std::uint64_t value = 0;
+  for (int k = 0; k < 8; ++k) value |= static_cast<std::uint64_t>(p[k]) << (8 * k);
+  return value;
+}
+double get_f64(const std::uint8_t* p) { return std::bit_cast<double>(get_u64(p)); }
+
+// The fingerprint hashes a canonical little-endian byte stream, so it does not depend on the
+// host's endianness or struct padding.
+class Fingerprint {
+ public:
+  void add(double value) {
+    scratch_.clear();
+    put_f64(value, scratch_);
+    hash_ = fnv1a64(scratch_, hash_);
+  }
+  void add(int value) {
+    scratch_.clear();
+    put_u32(static_cast<std::uint32_t>(value), scratch_);
+    hash_ = fnv1a64(scratch_, hash_);
+  }
+  std::uint64_t value() const noexcept { return hash_; }
+
+ private:
+  std::uint64_t hash_{0xcbf29ce484222325ull};
+  std::vector<std::uint8_t> scratch_;
+};
+
+// The committed motion of point k as the model uses it.
+dynamics::EndMotion point_motion(const Model& model, std::size_t k) {
+  if (model.host_motion().active()) return model.host_motion().current(k);
+  return model.points()[k].motion;
+}
+
+std::string mismatch(std::uint64_t expected, std::uint64_t found) {
+  return std::to_string(found) + " does not match this model's " + std::to_string(expected);
+}
+
+}  // namespace
+
+std::uint64_t fnv1a64(std::span<const std::uint8_t> bytes, std::uint64_t hash) noexcept {
+  for (const std::uint8_t byte : bytes) {
+    hash ^= byte;
+    hash *= 0x100000001b3ull;
+  }
+  return hash;
+}
+
+std::uint64_t model_fingerprint(const Model& model) {
+  const ModelSpec& spec = model.spec();
+  Fingerprint f;
+  f.add(static_cast<int>(spec.points.size()));
+  for (const PointSpec& point : spec.points) {
+    f.add(point.id);
+    f.add(static_cast<int>(point.kind));
+    for (int k = 0; k < 3; ++k) f.add(point.position[k]);
+  }
+  f.add(static_cast<int>(spec.lines.size()));
+  for (const LineSpec& line : spec.lines) {
+    f.add(line.id);
+    f.add(line.end_a_point);
+    f.add(line.end_b_point);
+    f.add(static_cast<int>(line.sections.size()));
+    for (const line::LineSection& section : line.sections) {
+      const line::TensionLineType& type = section.type;
+      for (double value : {type.diameter, type.mass_per_length, type.axial_stiffness, type.axial_damping,
+                           type.cd_normal, type.cd_tangential, type.ca_normal, type.ca_tangential, section.length})
+        f.add(value);
+      f.add(section.segments);
+    }
+  }
+  const env::Environment& environment = spec.environment;
+  f.add(environment.gravity);
+  f.add(environment.water_density);
+  f.add(environment.water_depth.value_or(-1.0));
+  f.add(environment.has_bathymetry() ? 1 : 0);
+  f.add(environment.seabed_stiffness);
+  f.add(environment.seabed_damping);
+  f.add(environment.friction.mu_axial);
+  f.add(environment.friction.mu_lateral);
+  f.add(spec.rho_inf);
+  f.add(spec.newton.relative_tolerance);
+  f.add(spec.newton.absolute_tolerance);
+  f.add(spec.newton.max_iterations);
+  f.add(spec.newton.max_backtracks);
+  return f.value();
+}
+
+std::size_t checkpoint_size(const Model& model) {
+  std::size_t size = kHeaderSize + model.points().size() * kValuesPerPoint * 8 + kChecksumSize;
+  for (const LineResult& line : model.lines())
+    size += dynamics::line_state_record_size(dynamics::line_state_shape(*line.line));
+  return size;
+}
+
+std::vector<std::uint8_t> save_state(const Model& model) {
+  std::vector<std::uint8_t> out;
+  out.reserve(checkpoint_size(model));
+  out.insert(out.end(), std::begin(kMagic), std::end(kMagic));
+  put_u32(kCheckpointFormatVersion, out);
+  put_u64(checkpoint_size(model), out);
+  put_u64(model_fingerprint(model), out);
+  put_f64(model.time(), out);
+  put_u32(static_cast<std::uint32_t>(model.points().size()), out);
+  put_u32(static_cast<std::uint32_t>(model.lines().size()), out);
+  for (std::size_t k = 0; k < model.points().size(); ++k) {
+    const dynamics::EndMotion motion = point_motion(model, k);
+    for (const Eigen::Vector3d* v : {&motion.position, &motion.velocity, &motion.acceleration})
+      for (int c = 0; c < 3; ++c) put_f64((*v)[c], out);
+  }
+  for (const LineResult& line : model.lines()) dynamics::write_line_state(*line.state, out);
+  put_u64(fnv1a64(out), out);
+  return out;
+}
+
+void restore_state(Model& model, std::span<const std::uint8_t> record) {
+  const std::size_t expected_size = checkpoint_size(model);
+  if (record.size() < kHeaderSize + kChecksumSize)
+    throw InputError(kObject, "size", "is too short for a checkpoint header (truncated?)",
+                     std::to_string(record.size()) + " bytes");
+  if (std::memcmp(record.data(), kMagic, 4) != 0)
+    throw InputError(kObject, "magic", "is not \"CDCK\": this buffer is not a CableDyn checkpoint");
+  const std::uint32_t version = get_u32(record.data() + 4);
+  if (version != kCheckpointFormatVersion)
+    throw InputError(kObject, "format version", "is not supported (this library reads version " +
+                                                    std::to_string(kCheckpointFormatVersion) + ")",
+                     std::to_string(version));
+  const std::uint64_t stated = get_u64(record.data() + 8);
+  if (stated != record.size())
+    throw InputError(kObject, "size", "differs from the size its header states (truncated or padded?)",
+                     std::to_string(record.size()) + " bytes, header says " + std::to_string(stated));
+  const std::size_t body = record.size() - kChecksumSize;
+  const std::uint64_t checksum = get_u64(record.data() + body);
+  if (checksum != fnv1a64(record.first(body)))
+    throw InputError(kObject, "checksum", "does not match its content (the buffer is corrupted)");
+  const std::uint64_t fingerprint = get_u64(record.data() + 16);
+  if (fingerprint != model_fingerprint(model))
+    throw InputError(kObject, "model fingerprint",
+                     "is that of another model (a checkpoint restores only into a model of the same deck)");
+  const std::uint32_t points = get_u32(record.data() + 32), lines = get_u32(record.data() + 36);
+  if (points != model.points().size())
+    throw InputError(kObject, "point count", mismatch(model.points().size(), points));
+  if (lines != model.lines().size())
+    throw InputError(kObject, "line count", mismatch(model.lines().size(), lines));
+  if (record.size() != expected_size)
+    throw InputError(kObject, "size", mismatch(expected_size, record.size()));
+
+  // Parse everything into temporaries first: the model changes only when all of it is valid.
+  std::size_t offset = kHeaderSize;
+  std::vector<dynamics::EndMotion> motions(points);
+  for (dynamics::EndMotion& motion : motions)
+    for (Eigen::Vector3d* v : {&motion.position, &motion.velocity, &motion.acceleration})
+      for (int c = 0; c < 3; ++c, offset += 8) (*v)[c] = get_f64(record.data() + offset);
+  std::vector<dynamics::TensionLineState> states(lines);
+  for (std::uint32_t k = 0; k < lines; ++k) {
+    const auto shape = dynamics::line_state_shape(*model.lines()[k].line);
+    offset += dynamics::read_line_state(record.subspan(offset, body - offset), shape, states[k]);
+  }
+  if (offset != body) throw InputError(kObject, "size", "has trailing bytes after the last line record");
+  const double time = get_f64(record.data() + 24);
+  require_finite(time, kObject, "model time");
+  for (std::size_t k = 0; k < motions.size(); ++k)
+    for (const Eigen::Vector3d* v : {&motions[k].position, &motions[k].velocity, &motions[k].acceleration})
+      if (!v->allFinite()) throw InputError(kObject, "motion of point index " + std::to_string(k), "is not finite");
+
+  model.set_time(time);
+  if (model.host_motion().active())
+    for (std::size_t k = 0; k < motions.size(); ++k) model.host_motion().set_current(k, motions[k]);
+  for (std::uint32_t k = 0; k < lines; ++k) dynamics::assign_state(states[k], model.committed_state(static_cast<int>(k)));
+  model.refresh();
+}
+
+}  // namespace cabledyn::model

@@ -1,0 +1,53 @@
+// A Model's committed state as one versioned, endian-fixed byte record, and back: what the C
+// ABI's CableDyn_Checkpoint / CableDyn_Restore exchange (docs/capi.md "Checkpoint and restore").
+// Restoring a record and continuing is bit-identical to not stopping, because the record holds
+// every value a step reads that is not fixed at construction (shared/DESIGN.md "State, commit,
+// checkpoint"): the model time, the committed motion of every point and each line's
+// TensionLineState (dynamics/line_state_io, friction anchors included).
+//
+// Record layout (format version 1), every field little-endian whatever the host:
+//   bytes 0-3     magic "CDCK"
+//   bytes 4-7     format version, uint32 (1)
+//   bytes 8-15    total record size in bytes, uint64 (checksum included)
+//   bytes 16-23   model fingerprint, uint64 (model_fingerprint)
+//   bytes 24-31   model time, binary64 (s)
+//   bytes 32-35   number of points P, uint32
+//   bytes 36-39   number of lines L, uint32
+//   then          P x 9 binary64: committed position, velocity, acceleration of each point
+//   then          L line state records ("CDLS", dynamics/line_state_io.hpp), in line order
+//   last 8 bytes  FNV-1a 64 checksum of every byte before it, uint64
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "cabledyn_core/model/model.hpp"
+
+namespace cabledyn::model {
+
+inline constexpr std::uint32_t kCheckpointFormatVersion = 1;
+
+/// FNV-1a 64 of bytes, continuing from hash (the offset basis by default).
+std::uint64_t fnv1a64(std::span<const std::uint8_t> bytes,
+                      std::uint64_t hash = 0xcbf29ce484222325ull) noexcept;
+
+/// A hash of everything a state must match to be restored into this model: the points (ids,
+/// kinds, positions), the lines (ids, ends, sections and their types), the environment
+/// scalars, rhoInf and the Newton settings. Two models of one deck have the same fingerprint.
+std::uint64_t model_fingerprint(const Model& model);
+
+/// Size in bytes of the model's record.
+std::size_t checkpoint_size(const Model& model);
+
+/// The model's committed state as a record (the layout above).
+std::vector<std::uint8_t> save_state(const Model& model);
+
+/// Replaces the model's committed state by the record's. Everything is validated before
+/// anything changes: size, magic, version, stated size, checksum, fingerprint, counts and each
+/// line record's shape. @throws InputError ("checkpoint: ...", naming the field and the value
+/// found) and leaves the model untouched if any check fails.
+void restore_state(Model& model, std::span<const std::uint8_t> record);
+
+}  // namespace cabledyn::model

@@ -6,6 +6,8 @@ include(GoogleTest)
 
 function(cabledyn_gtest_tier name label)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${ARGN})
+  # The C ABI tests link the shared library: they are a program of their own (unit/capi).
+  list(FILTER sources EXCLUDE REGEX "/unit/capi/")
   if(NOT sources)
     return()
   endif()
@@ -32,6 +34,7 @@ cabledyn_gtest_tier(cabledyn_regression_tests regression
 cabledyn_gtest_tier(cabledyn_allocation_tests unit
   "${CMAKE_CURRENT_SOURCE_DIR}/allocation/*_test.cpp")
 
+add_subdirectory(unit/capi)
 add_subdirectory(integration)
 if(CABLEDYN_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)

@@ -9,14 +9,28 @@ add_test(NAME capi.exports_only_c_symbols
   COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:cabledyn>
           -P "${CMAKE_CURRENT_SOURCE_DIR}/check_exports.cmake")
 
+# The C++ core's loads of the OC3-like example under 600 s of prescribed surge: the reference
+# the installed C host (consumer/, capi/oc3_surge_host.c) compares its ABI loads with.
+add_executable(oc3_surge_reference capi/oc3_surge_reference.cpp)
+target_link_libraries(oc3_surge_reference PRIVATE cabledyn_core)
+set(OC3_REFERENCE "${CMAKE_CURRENT_BINARY_DIR}/oc3_surge_reference.txt")
+add_test(NAME capi.oc3_surge_reference_from_the_core
+  COMMAND oc3_surge_reference "${CABLEDYN_OC3_HOST_DECK}" "${OC3_REFERENCE}")
+set_tests_properties(capi.oc3_surge_reference_from_the_core PROPERTIES
+  FIXTURES_SETUP oc3_reference LABELS integration)
+
 add_test(NAME install.find_package_and_pkg_config
   COMMAND ${CMAKE_COMMAND}
           -DBUILD_DIR=${PROJECT_BINARY_DIR}
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_check
           -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+          -DOC3_HOST_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/capi/oc3_surge_host.c
+          -DOC3_DECK=${CABLEDYN_OC3_HOST_DECK}
+          -DOC3_REFERENCE=${OC3_REFERENCE}
           -DC_COMPILER=${CMAKE_C_COMPILER}
           "-DCONSUMER_FLAGS=${CMAKE_C_FLAGS}"
           -P "${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake")
+set_tests_properties(install.find_package_and_pkg_config PROPERTIES FIXTURES_REQUIRED oc3_reference)
 
 add_test(NAME driver.version COMMAND cabledyn_driver --version)
 set_tests_properties(driver.version PROPERTIES PASS_REGULAR_EXPRESSION "CableDyn  v${PROJECT_VERSION}")

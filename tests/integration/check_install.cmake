@@ -11,6 +11,7 @@ endif()
 
 execute_process(COMMAND ${CMAKE_COMMAND} -S "${CONSUMER_SOURCE}" -B "${WORK_DIR}/consumer"
     -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_C_COMPILER=${C_COMPILER}
+    -DOC3_HOST_SOURCE=${OC3_HOST_SOURCE}
     "-DCMAKE_C_FLAGS=${CONSUMER_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${CONSUMER_FLAGS}"
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
@@ -24,6 +25,15 @@ endif()
 execute_process(COMMAND "${WORK_DIR}/consumer/consumer" RESULT_VARIABLE rc OUTPUT_VARIABLE out)
 if(NOT rc EQUAL 0 OR NOT out MATCHES "CableDyn 0.1.0 C-ABI 1")
   message(FATAL_ERROR "find_package(CableDyn) consumer did not run: ${out}")
+endif()
+
+# The C99 host of the core ABI: 600 s of the OC3-like example's surge, its fairlead loads
+# compared with the C++ core's (capi.oc3_surge_reference_from_the_core) to 1e-12 relative.
+execute_process(COMMAND "${WORK_DIR}/consumer/oc3_surge_host" "${OC3_DECK}" "${OC3_REFERENCE}"
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message(STATUS "${out}")
+if(NOT rc EQUAL 0 OR NOT out MATCHES "largest relative fairlead-load difference")
+  message(FATAL_ERROR "the installed C host of the OC3 example failed:\n${out}\n${err}")
 endif()
 
 find_program(PKG_CONFIG pkg-config REQUIRED)

@@ -28,6 +28,7 @@ include(CableDynDependencies)
 
 add_subdirectory(cabledyn_core)
 add_subdirectory(cabledyn_capi)
+add_subdirectory(openfast_glue)
 add_subdirectory(cabledyn_driver)
 
 if(CABLEDYN_BUILD_TESTS)

@@ -31,6 +31,12 @@ add_test(NAME install.find_package_and_pkg_config
           "-DCONSUMER_FLAGS=${CMAKE_C_FLAGS}"
           -P "${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake")
 set_tests_properties(install.find_package_and_pkg_config PROPERTIES FIXTURES_REQUIRED oc3_reference)
+if(TARGET oc3_surge_host_fortran)
+  add_test(NAME capi.fortran_host_matches_the_core
+    COMMAND oc3_surge_host_fortran "${CABLEDYN_OC3_HOST_DECK}" "${OC3_REFERENCE}")
+  set_tests_properties(capi.fortran_host_matches_the_core PROPERTIES
+    FIXTURES_REQUIRED oc3_reference LABELS integration)
+endif()
 
 add_test(NAME driver.version COMMAND cabledyn_driver --version)
 set_tests_properties(driver.version PROPERTIES PASS_REGULAR_EXPRESSION "CableDyn  v${PROJECT_VERSION}")

@@ -40,6 +40,15 @@ void refuse_host_owned_features(const cabledyn::deck::Deck& deck) {
   if (options.waves.value.model != cabledyn::deck::WaveSpec::Model::kNone)
     throw InputError("deck line " + std::to_string(options.waves.line), "waves",
                      "is not supported through the C ABI: the library keeps no clock to evaluate them");
+  // Supported by the standalone driver or the OpenFAST module only (the original's list).
+  const auto refuse_section = [](const auto& rows, const char* section, const char* where) {
+    if (!rows.empty())
+      throw InputError("deck line " + std::to_string(rows.front().line), section,
+                       std::string("is not supported through the C ABI (") + where + ")");
+  };
+  refuse_section(deck.failures, "FAILURE", "line failures run in the standalone driver and the OpenFAST module");
+  refuse_section(deck.controls, "CONTROL", "active line control runs in the OpenFAST module");
+  refuse_section(deck.turbines, "TURBINES", "FAST.Farm turbine points run in the OpenFAST module");
   if (!options.wave_trains.empty())
     throw InputError("deck line " + std::to_string(options.wave_trains.front().line), "wavetrain",
                      "is not supported through the C ABI: the library keeps no clock to evaluate them");

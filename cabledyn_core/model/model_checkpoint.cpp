@@ -1,5 +1,6 @@
 #include "cabledyn_core/model/model_checkpoint.hpp"
 
+#include <array>
 #include <bit>
 #include <cstring>
 #include <string>
@@ -40,21 +41,17 @@ double get_f64(const std::uint8_t* p) { return std::bit_cast<double>(get_u64(p))
 // host's endianness or struct padding.
 class Fingerprint {
  public:
-  void add(double value) {
-    scratch_.clear();
-    put_f64(value, scratch_);
-    hash_ = fnv1a64(scratch_, hash_);
-  }
-  void add(int value) {
-    scratch_.clear();
-    put_u32(static_cast<std::uint32_t>(value), scratch_);
-    hash_ = fnv1a64(scratch_, hash_);
-  }
+  void add(double value) { add_bits(std::bit_cast<std::uint64_t>(value), 8); }
+  void add(int value) { add_bits(static_cast<std::uint32_t>(value), 4); }
   std::uint64_t value() const noexcept { return hash_; }
 
  private:
+  void add_bits(std::uint64_t bits, int bytes) {
+    std::array<std::uint8_t, 8> le{};
+    for (int k = 0; k < bytes; ++k) le[k] = static_cast<std::uint8_t>(bits >> (8 * k));
+    hash_ = fnv1a64(std::span<const std::uint8_t>(le.data(), static_cast<std::size_t>(bytes)), hash_);
+  }
   std::uint64_t hash_{0xcbf29ce484222325ull};
-  std::vector<std::uint8_t> scratch_;
 };
 
 // The committed motion of point k as the model uses it.

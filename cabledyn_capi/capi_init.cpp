@@ -49,6 +49,16 @@ void refuse_host_owned_features(const cabledyn::deck::Deck& deck) {
   refuse_section(deck.failures, "FAILURE", "line failures run in the standalone driver and the OpenFAST module");
   refuse_section(deck.controls, "CONTROL", "active line control runs in the OpenFAST module");
   refuse_section(deck.turbines, "TURBINES", "FAST.Farm turbine points run in the OpenFAST module");
+  for (const cabledyn::deck::Point& point : deck.points) {
+    using Kind = cabledyn::deck::PointKind;
+    if (point.kind == Kind::kTurbine)
+      throw InputError("deck line " + std::to_string(point.line), "POINTS type \"" + point.type_as_written + "\"",
+                       "is not supported through the C ABI (FAST.Farm turbine points run in the OpenFAST module)");
+    // Integrated points need their own block rule and checkpoint record in the ABI first.
+    if (point.kind == Kind::kFree || point.kind == Kind::kConnect)
+      throw InputError("deck line " + std::to_string(point.line), "POINTS type \"" + point.type_as_written + "\"",
+                       "is not supported through the C ABI in this build (Free/Connect points arrive in it with the points issue)");
+  }
   if (!options.wave_trains.empty())
     throw InputError("deck line " + std::to_string(options.wave_trains.front().line), "wavetrain",
                      "is not supported through the C ABI: the library keeps no clock to evaluate them");

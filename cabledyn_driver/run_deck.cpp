@@ -122,6 +122,18 @@ void note_ignored_moordyn_options(const deck::Deck& deck, std::ostream& err) {
         err << " note: deck line " << record.line << ": MoorDyn option " << record.keyword_as_written
             << " is accepted and ignored (CableDyn starts from a Newton static equilibrium, "
                "integrates implicitly at dtM and writes one row per dtM)\n";
+  const deck::Options& o = deck.options;
+  const bool statics_only = !(o.dt_m.value && o.t_max.value);
+  const bool friction = o.friction_mu.value > 0.0 || o.friction_mu_axial.value.value_or(0.0) > 0.0 ||
+                        o.friction_mu_lateral.value.value_or(0.0) > 0.0;
+  if (deck.moordyn_banner && statics_only && friction)
+    err << " note: deck line " << std::max({o.friction_mu.line, o.friction_mu_axial.line, o.friction_mu_lateral.line})
+        << ": the MoorDyn deck's seabed friction does not act in this still-water static equilibrium "
+           "(it acts in a time-domain run)\n";
+  if (deck.moordyn_banner && o.dt_m.value && !o.t_max.value)
+    err << " note: deck line " << o.dt_m.line
+        << ": a MoorDyn deck without TMax (MoorDyn takes the duration from its host): this standalone run "
+           "computes the static equilibrium only; add TMax to the OPTIONS for a time-domain run\n";
 }
 
 // The range graphs of the lines with the LINES Outputs flag r, sampled at every output time

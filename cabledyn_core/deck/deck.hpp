@@ -374,6 +374,8 @@ struct Deck {
   std::string file_name;  ///< as given to the parser
   std::string directory;  ///< prefix for relative auxiliary paths ("" or ending in '/' or '\\')
   std::vector<SectionHeader> headers;
+  /// The first non-blank line names MoorDyn (a MoorDyn input file's banner).
+  bool moordyn_banner{false};
 
   std::vector<LineType> line_types;
   std::vector<Point> points;

@@ -1,3 +1,4 @@
+#include <cctype>
 #include "cabledyn_core/deck/parser.hpp"
 
 #include <algorithm>
@@ -145,8 +146,28 @@ void finish_lines(ParseState& state) {
   }
 }
 
+// True if the deck's first non-blank line names MoorDyn, as MoorDyn's own input files open
+// ("--- MoorDyn Input File ---", "MoorDyn v2 input file ..."): the superset rule for a MoorDyn
+// deck without TMax (docs/deck_format.md) applies only to those.
+bool has_moordyn_banner(std::string_view text) {
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    const std::string_view row = text.substr(start, end - start);
+    if (row.find_first_not_of(" \t\r") != std::string_view::npos) {
+      std::string lower(row.substr(0, std::min<std::size_t>(row.size(), 200)));
+      for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      return lower.find("moordyn") != std::string::npos;
+    }
+    start = end + 1;
+  }
+  return false;
+}
+
 Deck read_text(std::string_view text, std::string file_name, Reporter& reporter, DroppedIds& dropped) {
   ParseState state(reporter, file_name, directory_of(file_name));
+  state.deck.moordyn_banner = has_moordyn_banner(text);
   RecordRules rules;
   rules.keep_rejected = true;
   const std::vector<Record> records = split_records(text, reporter, rules);

@@ -162,7 +162,10 @@ void validate_for_use(Validation& v) {
   if (v.use != DeckUse::kStandalone) return;
 
   const bool dynamic = o.dt_m.value && o.t_max.value;
-  if (o.dt_m.value.has_value() != o.t_max.value.has_value())
+  // A MoorDyn deck gives dtM and leaves the duration to its host: standalone it runs its
+  // statics (the superset, docs/deck_format.md); any other deck needs both or neither.
+  const bool moordyn_statics = deck.moordyn_banner && o.dt_m.value && !o.t_max.value;
+  if (o.dt_m.value.has_value() != o.t_max.value.has_value() && !moordyn_statics)
     v.error(o.dt_m.value ? o.dt_m.line : o.t_max.line, "dynamic run requires both dtM and TMax options");
   if (dynamic) {
     const double steps = *o.t_max.value / *o.dt_m.value;
@@ -172,7 +175,7 @@ void validate_for_use(Validation& v) {
                                 num(*o.dt_m.value) + ")");
   }
   // With one of dtM/TMax given the missing one is reported above; each feature would repeat it.
-  if (!o.dt_m.value && !o.t_max.value) {
+  if ((!o.dt_m.value && !o.t_max.value) || moordyn_statics) {
     const auto need = [&](bool present, int line, const std::string& what) {
       if (present) v.error(line, "standalone " + what + " dtM and TMax");
     };
@@ -182,7 +185,9 @@ void validate_for_use(Validation& v) {
     need(o.motion_file.value.has_value(), o.motion_file.line, "OPTION motionFile requires");
     need(o.vessel_motion.value.has_value(), o.vessel_motion.line, "OPTION vesselMotion requires");
     need(o.vessel_rao.value.has_value(), o.vessel_rao.line, "OPTION vesselRAO requires");
-    need(friction_on(o), friction_on(o) ? friction_line(o) : 0, "OPTION frictionMu requires");
+    // MoorDyn decks carry their seabed friction for the host's time-domain run; a still-water
+    // statics has no friction force (spec "Seabed contact"), so it is accepted there with a note.
+    need(friction_on(o) && !deck.moordyn_banner, friction_on(o) ? friction_line(o) : 0, "OPTION frictionMu requires");
     need(water_kin_source(o) && o.water_kin.value.kind != WaterKinSpec::Kind::kSeaState, o.water_kin.line,
          "OPTION WaterKin requires");
     need(o.currents.value == 1, o.currents.line, "OPTION Currents requires");

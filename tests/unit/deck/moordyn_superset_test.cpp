@@ -159,3 +159,43 @@ TEST(DeckMoorDynSuperset, CoupledPinnedBodiesAreRead) {
 
 }  // namespace
 }  // namespace cabledyn::deck
+
+namespace cabledyn::deck {
+namespace {
+
+TEST(DeckMoorDynSuperset, AMoorDynDeckWithoutTMaxRunsItsStaticsButACableDynDeckDoesNot) {
+  const std::string banner = "--------------------- MoorDyn Input File ---------------------";
+  const std::string dt_only = test::insert_after(19, "0.001 dtM");
+  // MoorDyn's own decks give dtM and leave the duration to the host: statics only.
+  const std::string moordyn = test::replace_line(1, banner, dt_only);
+  EXPECT_EQ(test::first_error(moordyn, DeckUse::kStandalone), "");
+  const Deck deck = parse(moordyn, DeckUse::kStandalone);
+  EXPECT_TRUE(deck.moordyn_banner);
+  EXPECT_TRUE(deck.options.dt_m.value.has_value());
+  EXPECT_FALSE(deck.options.t_max.value.has_value());
+  // The original's rule for its own decks: both or neither.
+  EXPECT_NE(test::first_error(dt_only, DeckUse::kStandalone).find("dynamic run requires both dtM and TMax"),
+            std::string::npos);
+  EXPECT_FALSE(parse(dt_only).moordyn_banner);
+  // TMax without dtM stays an error even in a MoorDyn deck.
+  EXPECT_NE(test::first_error(test::replace_line(1, banner, test::insert_after(19, "60 TMax")), DeckUse::kStandalone)
+                .find("dynamic run requires both dtM and TMax"),
+            std::string::npos);
+  // A statics-only MoorDyn deck still refuses what only a time-domain run can use.
+  EXPECT_NE(test::first_error(test::insert_after(20, "uniform 0.5 0 0 current", moordyn), DeckUse::kStandalone)
+                .find("standalone OPTION current requires dtM and TMax"),
+            std::string::npos);
+}
+
+TEST(DeckMoorDynSuperset, AStaticsOnlyMoorDynDeckKeepsItsFrictionCoefficient) {
+  const std::string friction = test::insert_after(19, "0.5 FrictionCoefficient");
+  // MoorDyn's WD00x0_Chain decks: no dtM, no TMax, a friction coefficient for the host's run.
+  const std::string moordyn = test::replace_line(1, "MoorDyn v2 input file", friction);
+  EXPECT_EQ(test::first_error(moordyn, DeckUse::kStandalone), "");
+  EXPECT_EQ(parse(moordyn).options.friction_mu.value, 0.5);
+  EXPECT_NE(test::first_error(friction, DeckUse::kStandalone).find("standalone OPTION frictionMu requires dtM and TMax"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace cabledyn::deck

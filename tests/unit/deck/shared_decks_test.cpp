@@ -184,11 +184,12 @@ TEST(DeckSharedDecks, StandaloneDriverAcceptsEveryStandaloneExample) {
       {"cabledyn_decks/examples/openfast/CableDyn_UMaine_rod.dat",
        {"deck line 52: dynamic run requires both dtM and TMax options",
         "deck line 19: Coupled/Vessel ROD requires a motionFile (or a coupled host) (ROD 1)"}},
+      // The MoorDyn-format twins may give dtM alone (statics only, the MoorDyn superset), but
+      // their SEASTATE kinematics and coupled rods still need the host.
       {"cabledyn_decks/examples/openfast/MoorDyn_UMaine.dat",
-       {"deck line 24: dynamic run requires both dtM and TMax options",
-        "deck line 31: WaterKin WaveKinMod 2/SEASTATE is coupled-only"}},
+       {"deck line 31: WaterKin WaveKinMod 2/SEASTATE is coupled-only"}},
       {"cabledyn_decks/examples/openfast/MoorDyn_UMaine_rod.dat",
-       {"deck line 30: dynamic run requires both dtM and TMax options",
+       {"deck line 15: standalone RODS require dtM and TMax",
         "deck line 37: WaterKin WaveKinMod 2/SEASTATE is coupled-only",
         "deck line 15: Coupled/Vessel ROD requires a motionFile (or a coupled host) (ROD 1)"}},
   };

@@ -533,8 +533,8 @@ void rejected(RowReader& row, const OptionKeyword& keyword, const std::string& s
       return row.fail("OPTION mu_kA is not supported: the MoorDyn-F axial friction maps to frictionMu with "
                       "frictionMuAxial");
     default:
-      return row.fail("OPTION " + spelled + " is not supported: CableDyn applies one regularised Coulomb "
-                      "friction set by frictionMu, frictionMuLateral and frictionMuAxial; remove the row");
+      return row.fail("OPTION " + spelled + " is not supported: CableDyn applies one seabed friction "
+                      "law (a stick-slip spring) set by frictionMu, frictionMuLateral and frictionMuAxial; remove the row");
   }
 }
 

@@ -206,7 +206,7 @@ std::vector<Case> cases() {
                "deck line 19: OPTION mu_kT is not supported: the MoorDyn-F transverse friction maps to frictionMu "
                "with frictionMuLateral [row: 0.5 mu_kT]"});
   c.push_back({"FricDamp", replace_line(19, "200 FricDamp"),
-               "deck line 19: OPTION FricDamp is not supported: CableDyn applies one regularised Coulomb friction set "
+               "deck line 19: OPTION FricDamp is not supported: CableDyn applies one seabed friction law (a stick-slip spring) set "
                "by frictionMu, frictionMuLateral and frictionMuAxial; remove the row [row: 200 FricDamp]"});
   c.push_back({"WaveKin1Standalone", replace_line(19, "1 WaveKin\n0.1 dtM\n1.0 TMax"),
                "deck line 19: OPTION WaterKin 1 (MoorDyn-C WaveKin 1) needs a host that sets the wave kinematics node "

@@ -135,10 +135,12 @@ int Model::point_index(int id) const {
 dynamics::EndMotion Model::point_motion(int index, double t) const {
   const PointSpec& point = spec_.points[index];
   if (free_of_point_[index] >= 0) return free_points_[free_of_point_[index]].committed;
+  // A body point rides on its body; a host (the C ABI) drives the other held points.
   if (point.kind == PointKind::kBody) {
     const object::CarriedPoint carried = object::carry(spec_.bodies[body_of_point_[index]].motion->at(t), point.position);
     return {carried.position, carried.velocity, carried.acceleration};
   }
+  if (host_motion_.active()) return host_motion_.at(static_cast<std::size_t>(index), t, time_);
   const bool driven = point.kind == PointKind::kCoupled || point.kind == PointKind::kVessel;
   if (driven && spec_.vessel) {
     const object::CarriedPoint carried = object::carry(spec_.vessel->at(t), point.position - spec_.vessel_reference);
@@ -196,6 +198,8 @@ void Model::advance(double dt) {
   require_positive(dt, spec_.name, "time step");
   const double t = time_;
   last_iterations_ = 0;
+  last_max_iterations_ = 0;
+  last_converged_ = true;
   for (std::size_t l = 0; l < lines_.size(); ++l) {
     auto& runtime = lines_[l];
     if (std::find(system_lines_.begin(), system_lines_.end(), static_cast<int>(l)) != system_lines_.end()) continue;
@@ -203,8 +207,13 @@ void Model::advance(double dt) {
     const dynamics::AdvanceReport report = runtime->stepper->advance(
         runtime->trial, t, dt, end_motions(*runtime, t), end_motions(*runtime, t + dt));
     last_iterations_ += report.iterations;
+    last_max_iterations_ = std::max(last_max_iterations_, report.iterations);
+    last_converged_ = last_converged_ && report.converged;
     // Nothing commits unless every line converged: the committed states are untouched here.
-    dynamics::require_converged(report, line_name(runtime->spec.id), t, dt);
+    // A soft non-convergence commits its best iterate only if that iterate is finite.
+    const dynamics::TensionLineState& best = runtime->trial;
+    const bool finite = best.q.allFinite() && best.v.allFinite() && best.a.allFinite();
+    if (!commit_unconverged_ || !finite) dynamics::require_converged(report, line_name(runtime->spec.id), t, dt);
   }
   // The line system commits its own lines and points, or throws before anything commits.
   if (!free_points_.empty()) advance_line_system(t, dt);
@@ -212,6 +221,7 @@ void Model::advance(double dt) {
     if (std::find(system_lines_.begin(), system_lines_.end(), static_cast<int>(l)) == system_lines_.end())
       std::swap(lines_[l]->committed, lines_[l]->trial);
   time_ = t + dt;
+  if (host_motion_.active()) host_motion_.commit();
   refresh_results();
 }
 
@@ -241,6 +251,13 @@ void Model::refresh_results() {
     body.force = load.force;
     body.moment = load.moment;
   }
+}
+
+// ---- Access for host coupling and checkpoints (model.hpp) ----
+dynamics::TensionLineState& Model::committed_state(int k) { return lines_.at(k)->committed; }
+dynamics::TensionLineStepper& Model::stepper(int k) { return *lines_.at(k)->stepper; }
+const env::FluidField* Model::dynamic_fluid() const noexcept {
+  return spec_.sea ? spec_.sea.get() : (spec_.current ? &*spec_.current : nullptr);
 }
 
 dynamics::RecoveryStats Model::recovery_stats() const {

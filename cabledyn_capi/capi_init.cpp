@@ -59,6 +59,13 @@ void refuse_host_owned_features(const cabledyn::deck::Deck& deck) {
       throw InputError("deck line " + std::to_string(point.line), "POINTS type \"" + point.type_as_written + "\"",
                        "is not supported through the C ABI in this build (Free/Connect points arrive in it with the points issue)");
   }
+  // Prescribed bodies and the standalone vessel need a 6-DOF host motion the ABI does not carry yet.
+  if (!deck.bodies.empty())
+    throw InputError("deck line " + std::to_string(deck.bodies.front().line), "BODIES",
+                     "is not supported through the C ABI in this build (bodies need a 6-DOF host motion)");
+  if (options.vessel_motion.value || options.vessel_rao.value)
+    throw InputError("deck line " + std::to_string(std::max(options.vessel_motion.line, options.vessel_rao.line)),
+                     "vesselMotion/vesselRAO", "is not supported through the C ABI: the host prescribes the motion");
   if (!options.wave_trains.empty())
     throw InputError("deck line " + std::to_string(options.wave_trains.front().line), "wavetrain",
                      "is not supported through the C ABI: the library keeps no clock to evaluate them");

@@ -313,7 +313,10 @@ bool HermiteLineStepper::needs_subdivision(const HermiteLineState& from, const H
 HermiteAdvanceReport HermiteLineStepper::advance(HermiteLineState& state, double t, double dt,
                                                  const EndMotions& ends_start, const EndMotions& ends_next) {
   HermiteAdvanceReport report;
-  HermiteLineState next = state;
+  // Workspace states of the stepper: assigning into them reuses their storage, so an
+  // interval allocates nothing once the first one has sized them.
+  HermiteLineState& next = next_work_;
+  next = state;
   // The start-of-interval added mass is held over the interval, subdivided or not.
   begin_step(state, t);
   holding_interval_mass_ = true;
@@ -334,7 +337,10 @@ HermiteAdvanceReport HermiteLineStepper::advance(HermiteLineState& state, double
   }
   // Re-advance the interval from its start as n substeps with the ends on one quintic.
   for (int n = 4; n <= settings_.max_substeps; n *= 4) {
-    HermiteLineState current = state, trial = state;
+    HermiteLineState& current = substep_current_;
+    HermiteLineState& trial = substep_trial_;
+    current = state;
+    trial = state;
     const double h = dt / n;
     bool completed = true;
     for (int k = 0; k < n && completed; ++k) {

@@ -126,7 +126,8 @@ class HermiteLineStepper {
   long factorisations_{0};
   TensileEvent worst_tensile_;
   void audit_tension(const HermiteLineState& state, double t);
-  bool holding_interval_mass_{false};  // inside advance(): step() keeps the interval's mass
+  bool holding_interval_mass_{false};
+  HermiteLineState next_work_, substep_current_, substep_trial_;  // advance()'s workspace  // inside advance(): step() keeps the interval's mass
   double factored_dt_{0.0};  // the dt the factors in lu_ were built for (0: none usable)
   long subdivided_intervals_{0};
   int largest_subdivision_{1};

@@ -18,13 +18,6 @@ using Eigen::Vector3d;
 // |r'| below this is a singular parametrisation: the curvature and the tangent are undefined.
 constexpr double kSingularStretch = 1e-8;
 
-// r_xi = sum_i dH_i/dxi q_i (component-wise over the four 3-vector blocks of q).
-Vector3d combine(const double (&weights)[4], const Vec12& q) {
-  Vector3d out = Vector3d::Zero();
-  for (int i = 0; i < 4; ++i) out += weights[i] * q.segment<3>(3 * i);
-  return out;
-}
-
 void require_regular(double stretch, double xi) {
   if (!(stretch > kSingularStretch))
     throw AdmissibilityError("Hermite element", "|r'| at xi = " + format_value(xi),
@@ -69,6 +62,12 @@ BendingDensity bending_density(double ei, const Vector3d& a, const Vector3d& b) 
 
 }  // namespace
 
+Eigen::Vector3d hermite_combine(const double (&weights)[4], const Vec12& x) {
+  Eigen::Vector3d out = Eigen::Vector3d::Zero();
+  for (int i = 0; i < 4; ++i) out += weights[i] * x.segment<3>(3 * i);
+  return out;
+}
+
 HermiteShapes hermite_shapes(double xi, double L0) {
   const double x2 = xi * xi, x3 = x2 * xi;
   HermiteShapes s{};
@@ -94,7 +93,7 @@ double HermitePoint::curvature_squared() const {
 
 HermitePoint hermite_point(const Vec12& q, double xi, double L0) {
   const HermiteShapes s = hermite_shapes(xi, L0);
-  return {combine(s.h, q), combine(s.d1, q) / L0, combine(s.d2, q) / (L0 * L0)};
+  return {hermite_combine(s.h, q), hermite_combine(s.d1, q) / L0, hermite_combine(s.d2, q) / (L0 * L0)};
 }
 
 HermiteElementForces evaluate_hermite_element(const HermiteElementParams& params, const Vec12& q,
@@ -109,7 +108,7 @@ HermiteElementForces evaluate_hermite_element(const HermiteElementParams& params
   for (std::size_t g = 0; g < axial.size(); ++g) {
     const double xi = axial.nodes[g], w = axial.weights[g];
     const HermiteShapes s = hermite_shapes(xi, L0);
-    const Vector3d r_xi = combine(s.d1, q);
+    const Vector3d r_xi = hermite_combine(s.d1, q);
     const Vector3d a = r_xi / L0;
     const double stretch = a.norm();
     require_regular(stretch, xi);
@@ -123,7 +122,7 @@ HermiteElementForces evaluate_hermite_element(const HermiteElementParams& params
 
     // Damping: eps_dot = t . v_xi / L0, force on DOF i = BA eps_dot dH_i/dxi t (spec
     // "Axial damping"); d t / d r_xi = P / |r_xi|.
-    const Vector3d v_xi = combine(s.d1, v);
+    const Vector3d v_xi = hermite_combine(s.d1, v);
     const double eps_dot = t.dot(v_xi) / L0;
     const double r_xi_norm = r_xi.norm();
     const Matrix3d damp_q =
@@ -147,8 +146,8 @@ HermiteElementForces evaluate_hermite_element(const HermiteElementParams& params
     for (std::size_t g = 0; g < bending.size(); ++g) {
       const double xi = bending.nodes[g], w = bending.weights[g];
       const HermiteShapes s = hermite_shapes(xi, L0);
-      const Vector3d a = combine(s.d1, q) / L0;
-      const Vector3d b = combine(s.d2, q) / (L0 * L0);
+      const Vector3d a = hermite_combine(s.d1, q) / L0;
+      const Vector3d b = hermite_combine(s.d2, q) / (L0 * L0);
       require_regular(a.norm(), xi);
       const BendingDensity d = bending_density(params.bending_stiffness, a, b);
       out.bending_energy += w * L0 * d.value;

@@ -35,6 +35,10 @@ struct HermiteShapes {
 };
 HermiteShapes hermite_shapes(double xi, double unstretched_length);
 
+/// sum_i weights[i] x_i over the four 3-vector blocks of an element vector [r1, m1, r2, m2]: the
+/// centreline (weights h), its xi-derivatives (d1, d2), or the same of a velocity vector.
+Eigen::Vector3d hermite_combine(const double (&weights)[4], const Vec12& x);
+
 /// Centreline quantities at one xi of an element state q.
 struct HermitePoint {
   Eigen::Vector3d position;  ///< r(xi)

@@ -11,12 +11,6 @@ namespace {
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-Vector3d combine(const double (&weights)[4], const Vec12& x) {
-  Vector3d out = Vector3d::Zero();
-  for (int i = 0; i < 4; ++i) out += weights[i] * x.segment<3>(3 * i);
-  return out;
-}
-
 double area(const load::HydroCoefficients& c) { return 0.25 * std::numbers::pi * c.diameter * c.diameter; }
 
 }  // namespace
@@ -24,7 +18,7 @@ double area(const load::HydroCoefficients& c) { return 0.25 * std::numbers::pi *
 std::array<Vector3d, kHermiteHydroPoints> hermite_hydro_points(const Vec12& q, double L0) {
   const math::GaussRule rule = math::gauss_legendre_unit(kHermiteHydroPoints);
   std::array<Vector3d, kHermiteHydroPoints> points;
-  for (int g = 0; g < kHermiteHydroPoints; ++g) points[g] = combine(hermite_shapes(rule.nodes[g], L0).h, q);
+  for (int g = 0; g < kHermiteHydroPoints; ++g) points[g] = hermite_combine(hermite_shapes(rule.nodes[g], L0).h, q);
   return points;
 }
 
@@ -36,13 +30,13 @@ HermiteHydroLoads evaluate_hermite_hydro(const load::HydroCoefficients& c, doubl
   const double rho_a = density * area(c);
   for (int g = 0; g < kHermiteHydroPoints; ++g) {
     const HermiteShapes s = hermite_shapes(rule.nodes[g], L0);
-    const Vector3d position = combine(s.h, q);
+    const Vector3d position = hermite_combine(s.h, q);
     if (position.z() > fluid[g].surface_z) continue;  // a dry Gauss point carries no load
-    const Vector3d r_xi = combine(s.d1, q);
+    const Vector3d r_xi = hermite_combine(s.d1, q);
     const double stretched = r_xi.norm();  // deformed length per unit xi
     const Vector3d t = r_xi / stretched;
     const Matrix3d P = Matrix3d::Identity() - t * t.transpose();
-    const Vector3d relative = fluid[g].velocity - combine(s.h, v);
+    const Vector3d relative = fluid[g].velocity - hermite_combine(s.h, v);
     const load::DragPerLength drag = load::drag_per_length(c, density, relative, t);
     // Fluid inertia rho A [(1 + Ca_n) I + (Ca_t - Ca_n) t t^T] u_dot per deformed length.
     const Vector3d& u_dot = fluid[g].acceleration;
@@ -72,8 +66,8 @@ Mat12 hermite_added_mass(const load::HydroCoefficients& c, double density, doubl
   const double rho_a = density * area(c);
   for (int g = 0; g < kHermiteHydroPoints; ++g) {
     const HermiteShapes s = hermite_shapes(rule.nodes[g], L0);
-    if (combine(s.h, q).z() > fluid[g].surface_z) continue;
-    const Vector3d r_xi = combine(s.d1, q);
+    if (hermite_combine(s.h, q).z() > fluid[g].surface_z) continue;
+    const Vector3d r_xi = hermite_combine(s.d1, q);
     const double stretched = r_xi.norm();
     const Vector3d t = r_xi / stretched;
     const Matrix3d m_a = rho_a * (c.ca_normal * (Matrix3d::Identity() - t * t.transpose()) +

@@ -25,12 +25,8 @@ void validate_section(const std::string& line_name, int index, const HermiteSect
   require_positive(section.length, object, "length");
   if (section.segments < 1)
     throw InputError(object, "NumSegs", "must be at least 1", std::to_string(section.segments));
-  const TensionLineType& type = section.type;
-  require_positive(type.diameter, object, "Diam");
-  require_positive(type.mass_per_length, object, "MassDenInAir");
-  require_positive(type.axial_stiffness, object, "EA");
+  validate_line_type(object, section.type);
   require_positive(section.bending_stiffness, object, "EI");
-  require_finite(type.axial_damping, object, "BA");
 }
 
 void validate_order(const std::string& line_name, const char* option, int order) {

@@ -19,7 +19,12 @@ void validate_section(const std::string& line_name, int index, const LineSection
   require_positive(section.length, object, "length");
   if (section.segments < 1)
     throw InputError(object, "NumSegs", "must be at least 1", std::to_string(section.segments));
-  const TensionLineType& type = section.type;
+  validate_line_type(object, section.type);
+}
+
+}  // namespace
+
+void validate_line_type(const std::string& object, const TensionLineType& type) {
   require_positive(type.diameter, object, "Diam");
   require_positive(type.mass_per_length, object, "MassDenInAir");
   require_positive(type.axial_stiffness, object, "EA");
@@ -29,8 +34,6 @@ void validate_section(const std::string& line_name, int index, const LineSection
   require_non_negative(type.ca_normal, object, "Ca_n");
   require_non_negative(type.ca_tangential, object, "Ca_t");
 }
-
-}  // namespace
 
 double dry_mass_from_submerged_weight(double submerged_weight, double diameter,
                                       double water_density, double gravity) {

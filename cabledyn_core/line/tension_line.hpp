@@ -40,6 +40,11 @@ struct TensionLineType {
 double dry_mass_from_submerged_weight(double submerged_weight, double diameter,
                                       double water_density, double gravity);
 
+/// Throws InputError naming object and the column unless the line type's properties are in
+/// range (Diam, MassDenInAir, EA positive; BA finite; Cd_n, Cd_t, Ca_n, Ca_t non-negative).
+/// Shared by the EI = 0 and the Hermite lines.
+void validate_line_type(const std::string& object, const TensionLineType& type);
+
 /// A section: a run of one line type meshed into equal elements.
 struct LineSection {
   TensionLineType type;

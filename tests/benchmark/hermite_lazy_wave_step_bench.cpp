@@ -10,37 +10,18 @@
 
 #include "cabledyn_core/dynamics/hermite_line_stepper.hpp"
 #include "cabledyn_core/statics/hermite_cable_statics.hpp"
+#include "support/gomex80_lazy_wave.hpp"
 
 namespace {
 
 using namespace cabledyn;
 
-line::HermiteSection section(const char* name, double diameter, double mass, double length, int segments) {
-  line::HermiteSection s;
-  s.type.name = name;
-  s.type.diameter = diameter;
-  s.type.mass_per_length = mass;
-  s.type.axial_stiffness = 4.69e8;
-  s.type.cd_normal = 1.2;
-  s.type.cd_tangential = 0.1;
-  s.type.ca_normal = 1.0;
-  s.bending_stiffness = 1.99e4;
-  s.length = length;
-  s.segments = segments;
-  return s;
-}
-
 void HeaveLazyWave(benchmark::State& bench) {
   const int elements = static_cast<int>(bench.range(0));
   // The deck's 448/320/256 split scaled to the element count.
   const int bare_a = elements * 448 / 1024, buoy = elements * 320 / 1024, bare_b = elements - bare_a - buoy;
-  env::Environment environment;
-  environment.water_depth = 80.0;
-  const line::HermiteLine line("line 1",
-                               {section("bare", 0.160, 36.70, 68.114, bare_a), section("buoy", 0.290, 59.53, 50.0, buoy),
-                                section("bare", 0.160, 36.70, 52.101, bare_b)},
-                               environment);
-  const Eigen::Vector3d hang_off(5.0, 0.0, -14.0), anchor(125.0, 0.0, -80.0);
+  const line::HermiteLine line = test::gomex80_lazy_wave(bare_a, buoy, bare_b);
+  const Eigen::Vector3d hang_off = test::kGomex80HangOff, anchor = test::kGomex80Anchor;
   const auto statics = statics::solve_hermite_cable_statics(line, hang_off, anchor);
   const env::StillWater water;
   dynamics::HermiteLineStepper stepper(line, dynamics::GeneralisedAlpha::from_rho_inf(0.4), {}, &water);

@@ -14,6 +14,7 @@
 #include "cabledyn_core/dynamics/hermite_line_stepper.hpp"
 #include "cabledyn_core/line/hermite_line.hpp"
 #include "cabledyn_core/statics/hermite_cable_statics.hpp"
+#include "support/gomex80_lazy_wave.hpp"
 
 namespace cabledyn {
 namespace {
@@ -253,24 +254,8 @@ TEST(HermiteDynamics, LazyWaveStaysAtItsStaticEquilibrium) {
   // NumSegs halved) held at both ends from its static equilibrium: end tensions constant to
   // 1e-6 relative over 100 s at dt = 0.1 s in still water (drag and added mass on; no transient:
   // the dynamics start at rest in balance).
-  auto section = [](const char* name, double d, double mass, double length, int segments) {
-    line::HermiteSection s;
-    s.type.name = name;
-    s.type.diameter = d;
-    s.type.mass_per_length = mass;
-    s.type.axial_stiffness = 4.69e8;
-    s.bending_stiffness = 1.99e4;
-    s.length = length;
-    s.segments = segments;
-    return s;
-  };
-  env::Environment environment;
-  environment.water_depth = 80.0;
-  const line::HermiteLine line("line 1",
-                               {section("bare", 0.160, 36.70, 68.114, 224), section("buoy", 0.290, 59.53, 50.0, 160),
-                                section("bare", 0.160, 36.70, 52.101, 128)},
-                               environment);
-  const Vector3d a(5, 0, -14), b(125, 0, -80);
+  const line::HermiteLine line = test::gomex80_lazy_wave(224, 160, 128);
+  const Vector3d a = test::kGomex80HangOff, b = test::kGomex80Anchor;
   const statics::HermiteCableStatics statics = statics::solve_hermite_cable_statics(line, a, b);
   const env::StillWater water;
   dynamics::HermiteLineStepper stepper(line, dynamics::GeneralisedAlpha::from_rho_inf(0.4), {}, &water);

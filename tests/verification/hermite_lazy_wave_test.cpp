@@ -1,6 +1,4 @@
-// The Gulf of Mexico 80 m lazy-wave power cable of Lozon et al. (2025), as the original
-// CableDyn's deck examples/lozon_gomex80_power_cable.dat states it (copied here as numbers):
-// its static equilibrium against OrcaFlex's published hang-off tension 9.32 kN and sag-bend
+// The Gulf of Mexico 80 m lazy-wave power cable of Lozon et al. (2025) (tests/support): its static equilibrium against OrcaFlex's published hang-off tension 9.32 kN and sag-bend
 // curvature 0.0968 1/m (the issue asks 1 %), and the original's own printed figures.
 // spec: "Static equilibrium / Hermite path".
 #include <algorithm>
@@ -10,36 +8,15 @@
 
 #include "cabledyn_core/line/hermite_line.hpp"
 #include "cabledyn_core/statics/hermite_cable_statics.hpp"
+#include "support/gomex80_lazy_wave.hpp"
 
 namespace cabledyn {
 namespace {
 
 using Eigen::Vector3d;
 
-line::HermiteSection section(const char* name, double diameter, double mass, double length, int segments) {
-  line::HermiteSection s;
-  s.type.name = name;
-  s.type.diameter = diameter;
-  s.type.mass_per_length = mass;
-  s.type.axial_stiffness = 4.69e8;
-  s.type.axial_damping = 0.0;
-  s.type.cd_normal = 1.2;
-  s.type.cd_tangential = 0.1;
-  s.type.ca_normal = 1.0;
-  s.bending_stiffness = 1.99e4;
-  s.length = length;
-  s.segments = segments;
-  return s;
-}
-
 line::HermiteLine gomex80(int mesh_divisor) {
-  env::Environment environment;
-  environment.water_depth = 80.0;  // kBot 1e5, cBot 1e4, rhoW 1025, g 9.80665: the defaults
-  return line::HermiteLine("line 1",
-                           {section("bare", 0.160, 36.70, 68.114, 448 / mesh_divisor),
-                            section("buoy", 0.290, 59.53, 50.000, 320 / mesh_divisor),
-                            section("bare", 0.160, 36.70, 52.101, 256 / mesh_divisor)},
-                           environment);
+  return test::gomex80_lazy_wave(448 / mesh_divisor, 320 / mesh_divisor, 256 / mesh_divisor);
 }
 
 TEST(HermiteLazyWave, Gomex80StaticMatchesOrcaFlexAndTheOriginal) {

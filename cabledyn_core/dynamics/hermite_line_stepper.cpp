@@ -15,10 +15,23 @@ constexpr double kChordChangeLimit = 0.20;      // of the element's unstretched 
 constexpr double kTangentTurnLimitDeg = 15.0;
 constexpr double kSmallestTangent = 0.01;       // |m| below: a singular parametrisation
 
-std::vector<int> end_positions(const line::HermiteLine& line) {
-  const int last = line.node_count() - 1;
-  return {0, 1, 2, 6 * last, 6 * last + 1, 6 * last + 2};
+// s, s' and s'' of a Rigid tangent m = s d from a state whose tangent is on its ray: s = |m|,
+// s' = m'.u (d' is normal to d), s'' = m''.u + |m' - s' u|^2 / s (d''.d = -|d'|^2).
+struct RayCoordinate {
+  double s{1.0}, rate{0.0}, acceleration{0.0};
+};
+RayCoordinate ray_coordinate(const dynamics::HermiteLineState& state, int slot) {
+  RayCoordinate out;
+  const Eigen::Vector3d m = state.q.segment<3>(slot);
+  out.s = m.norm();
+  const Eigen::Vector3d u = m / out.s;
+  out.rate = state.v.segment<3>(slot).dot(u);
+  const Eigen::Vector3d turning = state.v.segment<3>(slot) - out.rate * u;
+  out.acceleration = state.a.segment<3>(slot).dot(u) + turning.squaredNorm() / out.s;
+  return out;
 }
+
+int tangent_slot(const line::HermiteLine& line, int end) { return end == 0 ? 3 : 6 * (line.node_count() - 1) + 3; }
 
 }  // namespace
 
@@ -44,13 +57,30 @@ EndMotion quintic_motion(const EndMotion& start, const EndMotion& end, double T,
   return out;
 }
 
+line::EndDirection quintic_direction(const line::EndDirection& start, const line::EndDirection& end, double T,
+                                     double tau) {
+  const EndMotion p = quintic_motion({start.direction, start.rate, start.acceleration},
+                                     {end.direction, end.rate, end.acceleration}, T, tau);
+  // d = p / |p|: d' = (p' - n' d) / n, d'' = (p'' - n'' d - 2 n' d') / n, n' = d.p',
+  // n'' = d'.p' + d.p''.
+  const double n = p.position.norm();
+  line::EndDirection out;
+  out.direction = p.position / n;
+  const double n_rate = out.direction.dot(p.velocity);
+  out.rate = (p.velocity - n_rate * out.direction) / n;
+  const double n_acceleration = out.rate.dot(p.velocity) + out.direction.dot(p.acceleration);
+  out.acceleration = (p.acceleration - n_acceleration * out.direction - 2.0 * n_rate * out.rate) / n;
+  return out;
+}
+
 HermiteLineStepper::HermiteLineStepper(const line::HermiteLine& line, GeneralisedAlpha scheme,
                                        HermiteStepperSettings settings, const env::FluidField* fluid)
     : line_(line),
       scheme_(scheme),
       settings_(settings),
-      map_(line.dof_map_without(end_positions(line))),
-      free_(line.dof_count() - 6),
+      dofs_(line.node_count(), true, true, settings.connections, line.name()),
+      map_(dofs_.index().begin(), dofs_.index().end()),
+      free_(dofs_.free_count()),
       tangent_(std::max(free_, 1), std::max(line.bandwidth(map_), 1), std::max(line.bandwidth(map_), 1)),
       lu_(std::max(free_, 1), std::max(line.bandwidth(map_), 1), std::max(line.bandwidth(map_), 1)) {
   if (settings_.max_substeps < 4 || settings_.max_substeps > 65536)
@@ -69,6 +99,49 @@ HermiteLineStepper::HermiteLineStepper(const line::HermiteLine& line, Generalise
   for (int e = 0; e < line.element_count(); ++e) {
     tributary_[e] += 0.5 * elements[e].params.unstretched_length;
     tributary_[e + 1] += 0.5 * elements[e].params.unstretched_length;
+  }
+  free_scale_.assign(std::max(free_, 1), 1.0);
+  for (int i = 0; i < n; ++i)
+    if (map_[i] >= 0 && (i % 6) >= 3) free_scale_[map_[i]] = tributary_[i / 6];
+  directions_.a.direction = dofs_.direction(0);
+  directions_.b.direction = dofs_.direction(1);
+}
+
+void HermiteLineStepper::use_directions(const line::EndDirections* directions) {
+  if (directions) {
+    directions_ = *directions;
+  } else {
+    directions_ = {};
+    directions_.a.direction = settings_.connections.a.direction;
+    directions_.b.direction = settings_.connections.b.direction;
+  }
+  if (settings_.connections.a.restrained()) {
+    dofs_.set_direction(0, directions_.a.direction);
+    directions_.a.direction = dofs_.direction(0);
+  }
+  if (settings_.connections.b.restrained()) {
+    dofs_.set_direction(1, directions_.b.direction);
+    directions_.b.direction = dofs_.direction(1);
+  }
+}
+
+void HermiteLineStepper::place_rigid_tangents(HermiteLineState& state, const HermiteLineState& committed, double dt,
+                                              bool predictor, double a_weight) const {
+  // m = s d(t+dt) with s on Newmark from the committed (s, s', s''), and the exact rates of d.
+  const GeneralisedAlpha& sch = scheme_;
+  for (int end = 0; end < 2; ++end) {
+    if (dofs_.connection(end).kind != line::HermiteEndKind::kRigid) continue;
+    const int slot = tangent_slot(line_, end);
+    const line::EndDirection& d = end == 0 ? directions_.a : directions_.b;
+    const RayCoordinate from = ray_coordinate(committed, slot);
+    const double s = predictor ? from.s + dt * from.rate + dt * dt * a_weight * from.acceleration
+                               : state.q.segment<3>(slot).dot(d.direction);
+    const double acceleration = (s - from.s) / (sch.beta * dt * dt) - from.rate / (sch.beta * dt) -
+                                (0.5 / sch.beta - 1.0) * from.acceleration;
+    const double rate = from.rate + dt * ((1.0 - sch.gamma) * from.acceleration + sch.gamma * acceleration);
+    state.q.segment<3>(slot) = s * d.direction;
+    state.v.segment<3>(slot) = rate * d.direction + s * d.rate;
+    state.a.segment<3>(slot) = acceleration * d.direction + 2.0 * rate * d.rate + s * d.acceleration;
   }
 }
 
@@ -93,36 +166,43 @@ void HermiteLineStepper::begin_step(const HermiteLineState& committed, double t)
   line_.step_masses(committed.q, load_options_, step_mass_);
 }
 
-void HermiteLineStepper::initialize(HermiteLineState& state, const EndMotions& ends, double t) {
+void HermiteLineStepper::initialize(HermiteLineState& state, const EndMotions& ends, double t,
+                                    const line::EndDirections* directions) {
   const int n = line_.dof_count();
   if (state.q.size() != n) throw InputError(line_.name(), "state", "has the wrong size", std::to_string(state.q.size()));
   if (state.v.size() != n) state.v.setZero(n);
   state.a.setZero(n);
   state.force.setZero(n);
   set_ends(state, ends);
+  use_directions(directions);
+  dofs_.project(state.q);
+  for (int end = 0; end < 2; ++end) {
+    // A Rigid tangent's velocity s' d + s d' and the prescribed part 2 s' d' + s d'' of its
+    // acceleration; the free s'' comes out of the solve below.
+    if (dofs_.connection(end).kind != line::HermiteEndKind::kRigid) continue;
+    const int slot = tangent_slot(line_, end);
+    const line::EndDirection& d = end == 0 ? directions_.a : directions_.b;
+    const double s = state.q.segment<3>(slot).norm();
+    const double rate = state.v.segment<3>(slot).dot(d.direction);
+    state.v.segment<3>(slot) = rate * d.direction + s * d.rate;
+    state.a.segment<3>(slot) = 2.0 * rate * d.rate + s * d.acceleration;
+  }
   load_options_.time = t;
   line_.require_submerged(state.q, load_options_);
-  line_.evaluate_dynamic(state.q, state.v, load_options_, state.force, nullptr, map_, {});
+  line_.evaluate_dynamic(state.q, state.v, load_options_, state.force, nullptr, dofs_, {});
   begin_step(state, t);
   // M_ff a_f = -(r_f + M_fp a_p): the free accelerations balance the forces at t.
   mixed_a_ = state.a;
   multiply_step_mass(mixed_a_, inertia_);
-  for (int i = 0; i < n; ++i)
-    if (map_[i] >= 0) g_free_[map_[i]] = -(state.force[i] + inertia_[i]);
+  force_work_ = -(state.force + inertia_);
+  dofs_.gather(force_work_, g_free_);
   tangent_.zero();
-  {
-    std::array<int, 12> dofs{};
-    for (int e = 0; e < line_.element_count(); ++e) {
-      for (int k = 0; k < 12; ++k) dofs[k] = map_[6 * e + k];
-      tangent_.add_block(step_mass_[e], dofs);
-    }
-  }
+  for (int e = 0; e < line_.element_count(); ++e) dofs_.add_element_block(tangent_, step_mass_[e], e);
   factored_dt_ = 0.0;  // the factors below are the mass matrix's, not a step tangent's
   if (!lu_.factorize(tangent_).ok)
     throw ConvergenceError(line_.name(), "initial acceleration", "the mass matrix is singular", "");
   lu_.solve_in_place(g_free_);
-  for (int i = 0; i < n; ++i)
-    if (map_[i] >= 0) state.a[i] = g_free_[map_[i]];
+  dofs_.add_scaled(g_free_, 1.0, state.a);
 }
 
 double HermiteLineStepper::force_scale(const HermiteLineState& committed, const Eigen::VectorXd& inertia) const {
@@ -141,13 +221,9 @@ double HermiteLineStepper::force_scale(const HermiteLineState& committed, const 
   return std::max(scale, 16.0 * std::numeric_limits<double>::epsilon() * stiffest * reference / tolerance);
 }
 
-double HermiteLineStepper::residual_norm(const Eigen::VectorXd& residual, double scale) const {
+double HermiteLineStepper::residual_norm(const Eigen::VectorXd& reduced, double scale) const {
   double norm = 0.0;
-  for (int i = 0; i < line_.dof_count(); ++i) {
-    if (map_[i] < 0) continue;
-    const double dof_scale = (i % 6) >= 3 ? scale * tributary_[i / 6] : scale;
-    norm = std::max(norm, std::abs(residual[i]) / dof_scale);
-  }
+  for (int k = 0; k < free_; ++k) norm = std::max(norm, std::abs(reduced[k]) / (scale * free_scale_[k]));
   return norm;
 }
 
@@ -163,54 +239,70 @@ StepOutcome HermiteLineStepper::attempt(const HermiteLineState& committed, doubl
   next.v = committed.v;
   next.a = committed.a;
   set_ends(next, ends_next);
+  place_rigid_tangents(next, committed, dt, true, a_weight);
   const line::TangentWeights weights{0.0, s.stiffness_weight(), s.damping_weight(dt)};
   const double mass_weight = s.mass_weight(dt);
+  // A Rigid tangent's committed force enters the blend as its component along its own ray at
+  // t (the generalised force on s then), not along the turned ray.
+  double committed_ray_force[2] = {0.0, 0.0};
+  for (int end = 0; end < 2; ++end) {
+    if (dofs_.connection(end).kind != line::HermiteEndKind::kRigid) continue;
+    const int slot = tangent_slot(line_, end);
+    committed_ray_force[end] = committed.force.segment<3>(slot).dot(committed.q.segment<3>(slot).normalized());
+  }
 
-  // G(q) at the current next.q: the free part of the Newmark kinematics, the blended forces.
+  // G(q) at the current next.q: the free part of the Newmark kinematics, the blended forces;
+  // g_free_ gets its free coordinates.
   auto evaluate = [&](Eigen::VectorXd& q_next, bool with_tangent) {
     for (int i = 0; i < n; ++i) {
-      if (map_[i] < 0) continue;
+      if (map_[i] < 0 || dofs_.is_rigid_tangent(i)) continue;
       next.a[i] = (q_next[i] - committed.q[i]) / (s.beta * dt * dt) - committed.v[i] / (s.beta * dt) -
                   (0.5 / s.beta - 1.0) * committed.a[i];
       next.v[i] = committed.v[i] + dt * ((1.0 - s.gamma) * committed.a[i] + s.gamma * next.a[i]);
     }
+    place_rigid_tangents(next, committed, dt, false, a_weight);
     if (with_tangent) {
       tangent_.zero();
-      std::array<int, 12> dofs{};
       line::Mat12 block;
       for (int e = 0; e < line_.element_count(); ++e) {
-        for (int k = 0; k < 12; ++k) dofs[k] = map_[6 * e + k];
         // The structural mass is configuration-independent: assembled with its weight here.
         block = mass_weight * step_mass_[e];
-        tangent_.add_block(block, dofs);
+        dofs_.add_element_block(tangent_, block, e);
       }
     }
     load_options_.time = t + dt;  // the force blend's r(q_{n+1}, v_{n+1}, t_{n+1})
     if (settings_.force_blend) {
       line_.evaluate_dynamic(q_next, next.v, load_options_, next.force, with_tangent ? &tangent_ : nullptr,
-                             map_, weights);
+                             dofs_, weights);
       g_ = (1.0 - s.alpha_f) * next.force + s.alpha_f * committed.force;
+      for (int end = 0; end < 2; ++end) {
+        if (dofs_.connection(end).kind != line::HermiteEndKind::kRigid) continue;
+        const int slot = tangent_slot(line_, end);
+        g_.segment<3>(slot) = (1.0 - s.alpha_f) * next.force.segment<3>(slot) +
+                              (s.alpha_f * committed_ray_force[end]) * dofs_.direction(end);
+      }
     } else {
       trial_q_ = (1.0 - s.alpha_f) * q_next + s.alpha_f * committed.q;
       v_work_ = (1.0 - s.alpha_f) * next.v + s.alpha_f * committed.v;
       // K at the blended state times d(q_alpha)/dq = 1 - alpha_f: the same weights.
       load_options_.time = t + (1.0 - s.alpha_f) * dt;
       line_.evaluate_dynamic(trial_q_, v_work_, load_options_, force_work_, with_tangent ? &tangent_ : nullptr,
-                             map_, weights);
+                             dofs_, weights);
       g_ = force_work_;
     }
     mixed_a_ = (1.0 - s.alpha_m) * next.a + s.alpha_m * committed.a;
     multiply_step_mass(mixed_a_, inertia_);
     g_ += inertia_;
+    dofs_.gather(g_, g_free_);
   };
 
   evaluate(next.q, true);
   outcome.force_scale = force_scale(committed, inertia_);
-  double norm = residual_norm(g_, outcome.force_scale);
+  double norm = residual_norm(g_free_, outcome.force_scale);
   auto converged = [&](double value) {
     if (value <= settings_.newton.relative_tolerance) return true;
-    for (int i = 0; i < n; ++i)
-      if (map_[i] >= 0 && std::abs(g_[i]) > settings_.newton.absolute_tolerance) return false;
+    for (int k = 0; k < free_; ++k)
+      if (std::abs(g_free_[k]) > settings_.newton.absolute_tolerance) return false;
     return true;
   };
   bool factored = false;
@@ -221,13 +313,10 @@ StepOutcome HermiteLineStepper::attempt(const HermiteLineState& committed, doubl
       // Without a factorisation of this step (the predictor already within tolerance), the
       // previous step's factors serve if they were built for the same dt.
       if (factored || (factored_dt_ == dt && lu_.factorized())) {
-        for (int i = 0; i < n; ++i)
-          if (map_[i] >= 0) g_free_[map_[i]] = g_[i];
         lu_.solve_in_place(g_free_);
-        for (int i = 0; i < n; ++i)
-          if (map_[i] >= 0) next.q[i] -= g_free_[map_[i]];
+        dofs_.add_scaled(g_free_, -1.0, next.q);
         evaluate(next.q, false);
-        norm = residual_norm(g_, outcome.force_scale);
+        norm = residual_norm(g_free_, outcome.force_scale);
       }
       outcome.converged = true;
       outcome.residual_norm = norm;
@@ -240,8 +329,6 @@ StepOutcome HermiteLineStepper::attempt(const HermiteLineState& committed, doubl
     factored = true;
     factored_dt_ = dt;
     ++factorisations_;
-    for (int i = 0; i < n; ++i)
-      if (map_[i] >= 0) g_free_[map_[i]] = g_[i];
     correction_ = g_free_;
     lu_.solve_in_place(correction_);
     // Backtracking: halve the step until the residual decreases.
@@ -249,10 +336,10 @@ StepOutcome HermiteLineStepper::attempt(const HermiteLineState& committed, doubl
     double step = 1.0;
     bool accepted = false;
     for (int backtrack = 0; backtrack <= settings_.newton.max_backtracks; ++backtrack) {
-      for (int i = 0; i < n; ++i)
-        if (map_[i] >= 0) next.q[i] = a_work_[i] - step * correction_[map_[i]];
+      next.q = a_work_;
+      dofs_.add_scaled(correction_, -step, next.q);
       evaluate(next.q, true);
-      const double trial = residual_norm(g_, outcome.force_scale);
+      const double trial = residual_norm(g_free_, outcome.force_scale);
       if (std::isfinite(trial) && trial < norm) {
         norm = trial;
         accepted = true;
@@ -268,8 +355,10 @@ StepOutcome HermiteLineStepper::attempt(const HermiteLineState& committed, doubl
 }
 
 StepOutcome HermiteLineStepper::step(const HermiteLineState& committed, double t, double dt,
-                                     const EndMotions& ends_next, HermiteLineState& next) {
+                                     const EndMotions& ends_next, HermiteLineState& next,
+                                     const line::EndDirections* directions_next) {
   require_positive(dt, line_.name(), "time step");
+  use_directions(directions_next);
   if (!holding_interval_mass_) begin_step(committed, t);
   // The constant-acceleration predictor when the committed acceleration balances the committed
   // force over the translational free DOFs, ||M a_n + r_n|| <= 1/2 ||M a_n|| (force blend only).
@@ -311,7 +400,9 @@ bool HermiteLineStepper::needs_subdivision(const HermiteLineState& from, const H
 }
 
 HermiteAdvanceReport HermiteLineStepper::advance(HermiteLineState& state, double t, double dt,
-                                                 const EndMotions& ends_start, const EndMotions& ends_next) {
+                                                 const EndMotions& ends_start, const EndMotions& ends_next,
+                                                 const line::EndDirections* directions_start,
+                                                 const line::EndDirections* directions_next) {
   HermiteAdvanceReport report;
   // Workspace states of the stepper: assigning into them reuses their storage, so an
   // interval allocates nothing once the first one has sized them.
@@ -324,7 +415,7 @@ HermiteAdvanceReport HermiteLineStepper::advance(HermiteLineState& state, double
     bool& flag;
     ~Release() { flag = false; }
   } release{holding_interval_mass_};
-  StepOutcome outcome = step(state, t, dt, ends_next, next);
+  StepOutcome outcome = step(state, t, dt, ends_next, next, directions_next);
   report.iterations = outcome.iterations;
   report.residual_norm = outcome.residual_norm;
   if (outcome.converged && !needs_subdivision(state, next)) {
@@ -346,8 +437,18 @@ HermiteAdvanceReport HermiteLineStepper::advance(HermiteLineState& state, double
     for (int k = 0; k < n && completed; ++k) {
       EndMotions ends{quintic_motion(ends_start.a, ends_next.a, dt, (k + 1) * h),
                       quintic_motion(ends_start.b, ends_next.b, dt, (k + 1) * h)};
-      if (k + 1 == n) ends = ends_next;  // land exactly on the targets
-      outcome = step(current, t + k * h, h, ends, trial);
+      line::EndDirections directions;
+      const line::EndDirections* directions_k = nullptr;
+      if (directions_start && directions_next) {
+        directions = {quintic_direction(directions_start->a, directions_next->a, dt, (k + 1) * h),
+                      quintic_direction(directions_start->b, directions_next->b, dt, (k + 1) * h)};
+        directions_k = &directions;
+      }
+      if (k + 1 == n) {  // land exactly on the targets
+        ends = ends_next;
+        directions_k = directions_next;
+      }
+      outcome = step(current, t + k * h, h, ends, trial, directions_k);
       report.iterations += outcome.iterations;
       report.residual_norm = outcome.residual_norm;
       completed = outcome.converged && !needs_subdivision(current, trial);
@@ -396,6 +497,16 @@ Eigen::Matrix<double, 6, 1> HermiteLineStepper::end_reactions(const HermiteLineS
   Eigen::Matrix<double, 6, 1> out;
   out << -(state.force.segment<3>(0) + inertia.segment<3>(0)),
       -(state.force.segment<3>(last) + inertia.segment<3>(last));
+  return out;
+}
+
+Eigen::Matrix<double, 6, 1> HermiteLineStepper::end_moments(const HermiteLineState& state) const {
+  Eigen::Matrix<double, 6, 1> out = Eigen::Matrix<double, 6, 1>::Zero();
+  if (!settings_.connections.any_restrained()) return out;
+  Eigen::VectorXd reaction(line_.dof_count());
+  multiply_step_mass(state.a, reaction);
+  reaction += state.force;  // r + M a: what the supports hold
+  out << dofs_.connection_moment(state.q, reaction, 0), dofs_.connection_moment(state.q, reaction, 1);
   return out;
 }
 

@@ -1,13 +1,13 @@
 // Implicit generalised-alpha stepping of one bending cable (EI > 0) with both end positions
-// prescribed (pinned ends). spec: "Time integration" (the force-blended form, alpha_force_blend
+// prescribed and their tangents pinned, on rotational springs or Rigid (spec "End connections
+// (Hermite lines)": a Rigid tangent m = s d(t) with s free and the exact rates of d). spec: "Time integration" (the force-blended form, alpha_force_blend
 // True by default; the constant-acceleration predictor under the balance test, else Newmark, a
 // failed constant-acceleration attempt re-solved from Newmark; the backtracking line search;
 // the frozen force scale and the per-DOF norm; the accepted state one Newton correction beyond
 // the tolerance), "Adaptive step subdivision" (n = 4, 16, ... substeps with the quintic
 // prescribed trajectory, its chord, turn and |m| triggers).
 //
-// Not yet on this path: hydrodynamic loads, modified Newton and factor reuse, end connections
-// other than pinned (docs/theory_hermite_cable.md).
+// Not yet on this path: modified Newton and factor reuse (docs/theory_hermite_cable.md).
 #pragma once
 
 #include <string>
@@ -47,12 +47,19 @@ struct HermiteStepperSettings {
   int max_substeps{1024};         ///< recovery_max_substeps (4 .. 65536)
   TensileSafety tensile_safety{TensileSafety::kOff};
   double tensile_strain_tolerance{2e-6};
+  /// END CONNECTIONS; their directions are the constant d of an end that does not turn (a
+  /// turning end passes its EndDirections to initialize/step/advance).
+  line::HermiteEndConnections connections;
 };
 
 /// The quintic (C^2) trajectory through position, velocity and acceleration at both ends of an
 /// interval of length T, evaluated at tau in [0, T]: the prescribed motion inside a subdivided
 /// interval (spec "Adaptive step subdivision").
 EndMotion quintic_motion(const EndMotion& start, const EndMotion& end, double T, double tau);
+/// The same quintic on a unit direction and its rates, renormalised (d, d', d'' of the unit
+/// vector along the quintic of the components).
+line::EndDirection quintic_direction(const line::EndDirection& start, const line::EndDirection& end, double T,
+                                     double tau);
 
 /// What a step with subdivision did.
 struct HermiteAdvanceReport {
@@ -70,25 +77,36 @@ class HermiteLineStepper {
 
   /// Sets the end nodes to the prescribed motion, evaluates the force and solves the initial
   /// acceleration M_ff a_f = -(r_f + M_fp a_p) at time t.
-  void initialize(HermiteLineState& state, const EndMotions& ends, double t);
+  /// directions: the restrained ends' reference directions at t (null: the settings' constant
+  /// ones). A Rigid end's tangent is put on its ray.
+  void initialize(HermiteLineState& state, const EndMotions& ends, double t,
+                  const line::EndDirections* directions = nullptr);
 
   /// One attempt at t -> t + dt with the ends at their t + dt motion. Writes the last iterate
   /// into next. No allocation.
   StepOutcome step(const HermiteLineState& committed, double t, double dt,
-                   const EndMotions& ends_next, HermiteLineState& next);
+                   const EndMotions& ends_next, HermiteLineState& next,
+                   const line::EndDirections* directions_next = nullptr);
 
   /// The step with adaptive subdivision: a failed step, or one that changes an element chord
   /// by more than 20 % of its length, turns a nodal tangent by more than 15 deg or shrinks |m|
   /// below 0.01, is re-advanced as n = 4, 16, ... substeps up to max_substeps with the ends on
   /// the quintic trajectory. state is replaced only by a completed interval.
   HermiteAdvanceReport advance(HermiteLineState& state, double t, double dt,
-                               const EndMotions& ends_start, const EndMotions& ends_next);
+                               const EndMotions& ends_start, const EndMotions& ends_next,
+                               const line::EndDirections* directions_start = nullptr,
+                               const line::EndDirections* directions_next = nullptr);
 
   /// The force the line exerts on its two end supports, -(M a + r) at the end position DOFs
   /// (with inertia), [A; B], N.
   Eigen::Matrix<double, 6, 1> end_reactions(const HermiteLineState& state) const;
   /// The line-end forces without the end nodes' inertia: -r at the end position DOFs.
   Eigen::Matrix<double, 6, 1> end_forces(const HermiteLineState& state) const;
+
+  /// The connection moments the line exerts on the objects holding End A and End B, [A; B]
+  /// (N m; with the end inertia; zero at a pinned end).
+  Eigen::Matrix<double, 6, 1> end_moments(const HermiteLineState& state) const;
+  const line::HermiteDofMap& dof_map() const noexcept { return dofs_; }
 
   /// Kinetic energy 1/2 v^T M v of the structural mass (J).
   double kinetic_energy(const HermiteLineState& state) const;
@@ -106,7 +124,10 @@ class HermiteLineStepper {
   void multiply_step_mass(const Eigen::VectorXd& x, Eigen::VectorXd& out) const;
   void begin_step(const HermiteLineState& committed, double t);
   double force_scale(const HermiteLineState& committed, const Eigen::VectorXd& inertia) const;
-  double residual_norm(const Eigen::VectorXd& residual, double scale) const;
+  double residual_norm(const Eigen::VectorXd& reduced, double scale) const;
+  void use_directions(const line::EndDirections* directions);
+  void place_rigid_tangents(HermiteLineState& state, const HermiteLineState& committed, double dt,
+                            bool predictor, double a_weight) const;
   bool needs_subdivision(const HermiteLineState& from, const HermiteLineState& to) const;
   StepOutcome attempt(const HermiteLineState& committed, double t, double dt,
                       const EndMotions& ends_next, bool constant_acceleration, HermiteLineState& next);
@@ -114,8 +135,11 @@ class HermiteLineStepper {
   const line::HermiteLine& line_;
   GeneralisedAlpha scheme_;
   HermiteStepperSettings settings_;
-  std::vector<int> map_;                // free DOFs (end positions -1)
+  line::HermiteDofMap dofs_;            // free coordinates (end positions held; Rigid tangents reduced)
+  std::vector<int> map_;                // dofs_.index() as a vector
   std::vector<double> tributary_;       // per node, m
+  std::vector<double> free_scale_;      // per free coordinate: 1 (position) or its tributary length
+  line::EndDirections directions_;      // the restrained ends' directions at the step's end
   int free_{0};
   math::BandMatrix tangent_;
   math::BandLu lu_;

@@ -126,11 +126,10 @@ std::vector<int> HermiteLine::dof_map_without(std::span<const int> prescribed) c
 
 void HermiteLine::evaluate_static(const Eigen::VectorXd& q, const HermiteStaticOptions& options,
                                   Eigen::Ref<Eigen::VectorXd> residual, math::BandMatrix* tangent,
-                                  std::span<const int> dof_map) const {
+                                  const HermiteDofMap& dof_map) const {
   residual.setZero();
   if (tangent) tangent->zero();
   const Vec12 no_velocity = Vec12::Zero();
-  std::array<int, 12> dofs{};
   for (int e = 0; e < element_count(); ++e) {
     const HermiteElementData& element = elements_[e];
     const Vec12 qe = element_dofs(q, e);
@@ -139,13 +138,9 @@ void HermiteLine::evaluate_static(const Eigen::VectorXd& q, const HermiteStaticO
     const Eigen::Vector3d weight(0.0, 0.0, -options.load_factor * element.submerged_weight);
     residual.segment<12>(6 * e) +=
         forces.internal_force - hermite_uniform_load(element.params.unstretched_length, weight);
-    if (tangent) {
-      for (int k = 0; k < 12; ++k) dofs[k] = dof_map[6 * e + k];
-      tangent->add_block(forces.stiffness, dofs);
-    }
+    if (tangent) dof_map.add_element_block(*tangent, forces.stiffness, e);
   }
   if (environment_.has_seabed()) {
-    std::array<int, 3> node_dofs{};
     for (int i = 0; i < node_count(); ++i) {
       const Eigen::Vector3d x = q.segment<3>(6 * i);
       const load::SurfaceContact contact = load::evaluate_surface_contact(
@@ -153,21 +148,18 @@ void HermiteLine::evaluate_static(const Eigen::VectorXd& q, const HermiteStaticO
           Eigen::Vector3d::Zero());
       if (!contact.active) continue;
       residual.segment<3>(6 * i) -= contact.force;
-      if (tangent) {
-        for (int k = 0; k < 3; ++k) node_dofs[k] = dof_map[6 * i + k];
-        tangent->add_block(-contact.d_force_dq, node_dofs);
-      }
+      if (tangent) dof_map.add_position_block(*tangent, -contact.d_force_dq, i);
     }
   }
+  dof_map.add_springs(q, 1.0, residual, tangent);
   if (options.nodal_loads) residual -= *options.nodal_loads;
 }
 
 void HermiteLine::evaluate_dynamic(const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                                    const HermiteStaticOptions& options,
                                    Eigen::Ref<Eigen::VectorXd> force, math::BandMatrix* tangent,
-                                   std::span<const int> dof_map, const TangentWeights& weights) const {
+                                   const HermiteDofMap& dof_map, const TangentWeights& weights) const {
   force.setZero();
-  std::array<int, 12> dofs{};
   Mat12 block;
   for (int e = 0; e < element_count(); ++e) {
     const HermiteElementData& element = elements_[e];
@@ -187,13 +179,9 @@ void HermiteLine::evaluate_dynamic(const Eigen::VectorXd& q, const Eigen::Vector
       force.segment<12>(6 * e) -= hydro.force;
       if (tangent) block -= weights.stiffness * hydro.d_force_dq + weights.damping * hydro.d_force_dv;
     }
-    if (tangent) {
-      for (int k = 0; k < 12; ++k) dofs[k] = dof_map[6 * e + k];
-      tangent->add_block(block, dofs);
-    }
+    if (tangent) dof_map.add_element_block(*tangent, block, e);
   }
   if (environment_.has_seabed()) {
-    std::array<int, 3> node_dofs{};
     for (int i = 0; i < node_count(); ++i) {
       const Eigen::Vector3d x = q.segment<3>(6 * i);
       const load::SurfaceContact contact = load::evaluate_surface_contact(
@@ -202,13 +190,13 @@ void HermiteLine::evaluate_dynamic(const Eigen::VectorXd& q, const Eigen::Vector
       if (!contact.active) continue;
       force.segment<3>(6 * i) -= contact.force;
       if (tangent) {
-        for (int k = 0; k < 3; ++k) node_dofs[k] = dof_map[6 * i + k];
         const Eigen::Matrix3d contact_block =
             -(weights.stiffness * contact.d_force_dq + weights.damping * contact.d_force_dv);
-        tangent->add_block(contact_block, node_dofs);
+        dof_map.add_position_block(*tangent, contact_block, i);
       }
     }
   }
+  dof_map.add_springs(q, weights.stiffness, force, tangent);
   if (options.nodal_loads) force -= *options.nodal_loads;
 }
 
@@ -246,7 +234,8 @@ void HermiteLine::multiply_mass(const Eigen::VectorXd& x, Eigen::Ref<Eigen::Vect
   for (int e = 0; e < element_count(); ++e) out.segment<12>(6 * e) += element_mass_[e] * x.segment<12>(6 * e);
 }
 
-double HermiteLine::static_energy(const Eigen::VectorXd& q, const HermiteStaticOptions& options) const {
+double HermiteLine::static_energy(const Eigen::VectorXd& q, const HermiteStaticOptions& options,
+                                  const HermiteDofMap* dof_map) const {
   double energy = 0.0;
   for (int e = 0; e < element_count(); ++e) {
     const HermiteElementData& element = elements_[e];
@@ -262,16 +251,13 @@ double HermiteLine::static_energy(const Eigen::VectorXd& q, const HermiteStaticO
                                              environment_.floor_at(x.x(), x.y()), x);
     }
   if (options.nodal_loads) energy -= options.nodal_loads->dot(q);
+  if (dof_map) energy += dof_map->spring_energy(q);
   return energy;
 }
 
-void HermiteLine::assemble_mass(math::BandMatrix& mass, std::span<const int> dof_map) const {
+void HermiteLine::assemble_mass(math::BandMatrix& mass, const HermiteDofMap& dof_map) const {
   mass.zero();
-  std::array<int, 12> dofs{};
-  for (int e = 0; e < element_count(); ++e) {
-    for (int k = 0; k < 12; ++k) dofs[k] = dof_map[6 * e + k];
-    mass.add_block(element_mass_[e], dofs);
-  }
+  for (int e = 0; e < element_count(); ++e) dof_map.add_element_block(mass, element_mass_[e], e);
 }
 
 std::vector<double> HermiteLine::peak_curvature(const Eigen::VectorXd& q) const {

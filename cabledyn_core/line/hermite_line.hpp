@@ -18,6 +18,7 @@
 
 #include "cabledyn_core/env/environment.hpp"
 #include "cabledyn_core/env/fluid_field.hpp"
+#include "cabledyn_core/line/hermite_dof_map.hpp"
 #include "cabledyn_core/line/hermite_element.hpp"
 #include "cabledyn_core/line/hermite_hydro.hpp"
 #include "cabledyn_core/line/tension_line.hpp"
@@ -95,10 +96,11 @@ class HermiteLine {
   /// Static residual R = f_int(q) - f_ext(q) of every DOF (6 n), the external loads being the
   /// consistent submerged self-weight, the seabed contact on the nodal positions and the
   /// prescribed nodal loads; optionally the tangent K = dR/dq assembled into tangent through
-  /// dof_map (entries -1 skipped; tangent is zeroed first).
+  /// dof_map (entries -1 skipped, a Rigid end reduced; tangent is zeroed first). The
+  /// rotational springs of dof_map's end connections are part of R and K.
   void evaluate_static(const Eigen::VectorXd& q, const HermiteStaticOptions& options,
                        Eigen::Ref<Eigen::VectorXd> residual, math::BandMatrix* tangent,
-                       std::span<const int> dof_map) const;
+                       const HermiteDofMap& dof_map) const;
 
   /// Dynamic force r = f_int(q, v) - f_ext(q, v) of every DOF (6 n): the element elastic and
   /// damping forces, the consistent submerged self-weight, the seabed contact with its damping
@@ -108,7 +110,7 @@ class HermiteLine {
   /// if not empty, gets each element's mean axial force including damping (N).
   void evaluate_dynamic(const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                         const HermiteStaticOptions& options, Eigen::Ref<Eigen::VectorXd> force,
-                        math::BandMatrix* tangent, std::span<const int> dof_map,
+                        math::BandMatrix* tangent, const HermiteDofMap& dof_map,
                         const TangentWeights& weights) const;
 
   /// Element masses for a step: the structural mass plus the consistent added mass at q with
@@ -129,10 +131,12 @@ class HermiteLine {
 
   /// Potential energy of the static problem: strain energy plus the seabed penalty potential
   /// minus the work of the constant loads, scaled as evaluate_static() scales them.
-  double static_energy(const Eigen::VectorXd& q, const HermiteStaticOptions& options) const;
+  /// With dof_map, the energy of its end springs is included.
+  double static_energy(const Eigen::VectorXd& q, const HermiteStaticOptions& options,
+                       const HermiteDofMap* dof_map = nullptr) const;
 
   /// Structural consistent mass through dof_map.
-  void assemble_mass(math::BandMatrix& mass, std::span<const int> dof_map) const;
+  void assemble_mass(math::BandMatrix& mass, const HermiteDofMap& dof_map) const;
 
   /// Peak curvature (1/m) of each element by the spec's search.
   std::vector<double> peak_curvature(const Eigen::VectorXd& q) const;

@@ -22,11 +22,6 @@ constexpr double kFloorGrounded = 1e-5;
 // The audit's fold limit L0 kappa (spec step 4).
 constexpr double kFoldLimit = 0.7;
 
-std::vector<int> pinned_ends(const line::HermiteLine& line) {
-  const int last = line.node_count() - 1;
-  return {0, 1, 2, 6 * last, 6 * last + 1, 6 * last + 2};
-}
-
 bool end_b_on_seabed(const line::HermiteLine& line, const Vector3d& r_b) {
   const env::Environment& environment = line.environment();
   if (!environment.has_seabed()) return false;
@@ -73,10 +68,9 @@ void require_no_self_contact(const line::HermiteLine& line, const Eigen::VectorX
 }
 
 bool tangent_positive_definite(const line::HermiteLine& line, const Eigen::VectorXd& q,
-                               const std::vector<int>& map, const line::HermiteStaticOptions& options) {
-  int n = 0;
-  for (int entry : map) n = std::max(n, entry + 1);
-  const int kd = std::max(line.bandwidth(map), 1);
+                               const line::HermiteDofMap& map, const line::HermiteStaticOptions& options) {
+  const int n = std::max(map.free_count(), 1);
+  const int kd = std::max(line.bandwidth(map.index()), 1);
   math::BandMatrix tangent(n, kd, kd);
   Eigen::VectorXd residual(line.dof_count());
   line.evaluate_static(q, options, residual, &tangent, map);
@@ -133,8 +127,8 @@ HermiteCableStatics solve_hermite_cable_statics(const line::HermiteLine& line, c
                                                 MessageSink* messages) {
   HermiteCableStatics out;
   out.q = hermite_catenary_seed(line, r_a, r_b, &out.seed);
-  const std::vector<int> held = pinned_ends(line);
-  const std::vector<int> map = line.dof_map_without(held);
+  const line::HermiteDofMap map(line.node_count(), true, true, settings.connections, line.name());
+  map.project(out.q);  // a Rigid end's tangent on its ray from the start
   const double static_tolerance = std::min(1e-6, settings.dynamic_tolerance);
 
   // Step 2: lambda from a bending length of a quarter of the shortest element up to 1.
@@ -228,6 +222,8 @@ HermiteCableStatics solve_hermite_cable_statics(const line::HermiteLine& line, c
   const int last = line.node_count() - 1;
   out.end_a_force = -residual.segment<3>(0);
   out.end_b_force = -residual.segment<3>(6 * last);
+  out.end_a_moment = map.connection_moment(out.q, residual, 0);
+  out.end_b_moment = map.connection_moment(out.q, residual, 1);
   if (messages)
     messages->info(line.name() + ": Hermite static equilibrium from the " + out.seed + " seed (" +
                    std::to_string(out.stages) + " stages, " + std::to_string(out.iterations) +

@@ -9,8 +9,10 @@
 //      (1e-5 on the seabed) and reported;
 //   4. the physical-branch audit: stable (positive definite tangent), unfolded
 //      (L0 kappa <= 0.7), clear of self-contact; element-mean compression reported.
-// Built so far: pinned ends (no END CONNECTIONS), still water, no mesh refinement, no
-// fallbacks (docs/theory_hermite_cable.md lists what remains).
+// Built so far: pinned, rotational-spring and Rigid ends (spec "End connections (Hermite
+// lines)": the springs are part of the energy at full value in every stage, a Rigid tangent is
+// on its ray from the seed on), still water, no mesh refinement, no fallbacks
+// (docs/theory_hermite_cable.md lists what remains).
 #pragma once
 
 #include <string>
@@ -29,12 +31,18 @@ struct HermiteCableStaticsSettings {
   /// Growth of lambda from one continuation stage to the next.
   double continuation_growth{10.0};
   int max_stage_iterations{400};
+  /// END CONNECTIONS of the two ends, directions in global axes at the static pose.
+  line::HermiteEndConnections connections;
 };
 
 struct HermiteCableStatics {
   Eigen::VectorXd q;                 ///< the equilibrium, 6 n
   Eigen::Vector3d end_a_force;       ///< force the line exerts on its End A support, N
   Eigen::Vector3d end_b_force;       ///< force the line exerts on its End B support, N
+  /// The connection moment the line exerts on the object holding End A / End B (N m; zero at a
+  /// pinned end).
+  Eigen::Vector3d end_a_moment{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d end_b_moment{Eigen::Vector3d::Zero()};
   std::vector<double> node_curvature;    ///< 1/m, larger one-sided value per node
   std::vector<double> element_mean_axial_force;  ///< N
   int stages{0};                     ///< continuation stages including the polish
@@ -47,7 +55,8 @@ struct HermiteCableStatics {
   std::string seed;                  ///< the catenary regime of the seed
 };
 
-/// Solves the static equilibrium with both ends pinned at r_a (End A) and r_b (End B).
+/// Solves the static equilibrium with both end positions held at r_a (End A) and r_b (End B)
+/// and their tangents restrained as settings.connections say (pinned by default).
 /// Throws ConvergenceError naming the line, the stage (lambda) and the residual when a stage
 /// or the polish does not converge; AdmissibilityError naming the line when the audit rejects
 /// the state (unstable, folded, self-contact); whatever the catenary seed throws (a span the

@@ -10,12 +10,6 @@
 namespace cabledyn::statics {
 namespace {
 
-int free_count(std::span<const int> dof_map) {
-  int n = 0;
-  for (int entry : dof_map) n = std::max(n, entry + 1);
-  return n;
-}
-
 double tributary_length(const line::HermiteLine& line, int node) {
   const auto& elements = line.elements();
   double length = 0.0;
@@ -45,23 +39,24 @@ double hermite_force_scale(const line::HermiteLine& line, const line::HermiteSta
 }
 
 double hermite_residual_norm(const line::HermiteLine& line, const Eigen::VectorXd& residual,
-                             std::span<const int> dof_map, double force_scale) {
+                             const line::HermiteDofMap& dof_map, double force_scale) {
   double norm = 0.0;
+  const std::span<const int> index = dof_map.index();
   for (int i = 0; i < line.dof_count(); ++i) {
-    if (dof_map[i] < 0) continue;
+    if (index[i] < 0) continue;
     const bool tangent_dof = (i % 6) >= 3;
     const double scale = tangent_dof ? force_scale * tributary_length(line, i / 6) : force_scale;
-    norm = std::max(norm, std::abs(residual[i]) / scale);
+    norm = std::max(norm, std::abs(dof_map.component(residual, i)) / scale);
   }
   return norm;
 }
 
 HermiteMinimiserResult minimise_hermite_energy(const line::HermiteLine& line, Eigen::VectorXd& q,
-                                               std::span<const int> dof_map,
+                                               const line::HermiteDofMap& dof_map,
                                                const line::HermiteStaticOptions& options,
                                                const HermiteMinimiserSettings& settings) {
   HermiteMinimiserResult result;
-  const int n = free_count(dof_map);
+  const int n = dof_map.free_count();
   const int dofs = line.dof_count();
   result.force_scale = hermite_force_scale(line, options, q, settings.tolerance);
   Eigen::VectorXd residual(dofs), trial_residual(dofs), trial(dofs);
@@ -70,7 +65,7 @@ HermiteMinimiserResult minimise_hermite_energy(const line::HermiteLine& line, Ei
     result.converged = true;
     return result;
   }
-  const int kd = std::max(line.bandwidth(dof_map), 1);
+  const int kd = std::max(line.bandwidth(dof_map.index()), 1);
   math::BandMatrix tangent(n, kd, kd);
   math::BandMatrix shifted(n, kd, kd);
   math::BandCholesky cholesky(n, kd);
@@ -78,7 +73,7 @@ HermiteMinimiserResult minimise_hermite_energy(const line::HermiteLine& line, Ei
 
   line.evaluate_static(q, options, residual, &tangent, dof_map);
   double norm = hermite_residual_norm(line, residual, dof_map, result.force_scale);
-  double energy = line.static_energy(q, options);
+  double energy = line.static_energy(q, options, &dof_map);
 
   for (result.iterations = 0; result.iterations < settings.max_iterations; ++result.iterations) {
     result.residual_norm = norm;
@@ -86,8 +81,7 @@ HermiteMinimiserResult minimise_hermite_energy(const line::HermiteLine& line, Ei
       result.converged = true;
       return result;
     }
-    for (int i = 0; i < dofs; ++i)
-      if (dof_map[i] >= 0) gradient[dof_map[i]] = residual[i];
+    dof_map.gather(residual, gradient);
 
     // The tangent shifted by tau I until it is positive definite: a descent direction.
     double largest_diagonal = 0.0;
@@ -111,11 +105,10 @@ HermiteMinimiserResult minimise_hermite_energy(const line::HermiteLine& line, Ei
     bool accepted = false;
     for (int backtrack = 0; backtrack <= settings.max_backtracks; ++backtrack) {
       trial = q;
-      for (int i = 0; i < dofs; ++i)
-        if (dof_map[i] >= 0) trial[i] += alpha * step[dof_map[i]];
+      dof_map.add_scaled(step, alpha, trial);
       line.evaluate_static(trial, options, trial_residual, nullptr, dof_map);
       const double trial_norm = hermite_residual_norm(line, trial_residual, dof_map, result.force_scale);
-      const double trial_energy = line.static_energy(trial, options);
+      const double trial_energy = line.static_energy(trial, options, &dof_map);
       // Near equilibrium the energy differences drown in round-off and the contact law is only
       // piecewise smooth: a full step on the unshifted tangent that halves the residual is
       // Newton's step and is taken as it is.

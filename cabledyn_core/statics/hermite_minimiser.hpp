@@ -32,18 +32,19 @@ struct HermiteMinimiserResult {
   double force_scale{0.0};        ///< N, the norm's force scale
 };
 
-/// Minimises line.static_energy over the DOFs that dof_map numbers (>= 0); the others keep
-/// the values they have in q (prescribed ends, constrained tangent coordinates). q is
+/// Minimises line.static_energy (with dof_map's end springs) over dof_map's free coordinates;
+/// the others keep the values they have in q (prescribed ends; a Rigid end's tangent moves
+/// only along its ray, so q must start on it: HermiteDofMap::project). q is
 /// updated in place with the last accepted iterate. Never throws on non-convergence (the
 /// result says so); throws AdmissibilityError from the element on a singular tangent.
 HermiteMinimiserResult minimise_hermite_energy(const line::HermiteLine& line, Eigen::VectorXd& q,
-                                               std::span<const int> dof_map,
+                                               const line::HermiteDofMap& dof_map,
                                                const line::HermiteStaticOptions& options,
                                                const HermiteMinimiserSettings& settings = {});
 
 /// The dimensionless per-DOF residual norm of step 3 (see HermiteMinimiserSettings).
 double hermite_residual_norm(const line::HermiteLine& line, const Eigen::VectorXd& residual,
-                             std::span<const int> dof_map, double force_scale);
+                             const line::HermiteDofMap& dof_map, double force_scale);
 
 /// Force scale of the norm: the largest of 1 N, the largest element weight |w| L0, the largest
 /// prescribed nodal load, and the round-off floor 16 eps max(EA/L0) x_ref / tolerance of the

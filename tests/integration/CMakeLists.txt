@@ -37,6 +37,12 @@ if(TARGET oc3_surge_host_fortran)
   set_tests_properties(capi.fortran_host_matches_the_core PROPERTIES
     FIXTURES_REQUIRED oc3_reference LABELS integration)
 endif()
+# The OpenFAST adapter's core under OpenFAST's calling sequence (openfast_glue/, docs/openfast.md).
+if(TARGET md_core_replay_test)
+  add_test(NAME openfast_glue.core_replays_the_openfast_calling_sequence
+    COMMAND md_core_replay_test "${CABLEDYN_OC3_HOST_DECK}")
+  set_tests_properties(openfast_glue.core_replays_the_openfast_calling_sequence PROPERTIES LABELS integration)
+endif()
 
 add_test(NAME driver.version COMMAND cabledyn_driver --version)
 set_tests_properties(driver.version PROPERTIES PASS_REGULAR_EXPRESSION "CableDyn  v${PROJECT_VERSION}")

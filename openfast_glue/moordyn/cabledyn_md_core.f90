@@ -1,0 +1,623 @@
+!> The OpenFAST mooring adapter's logic below OpenFAST's types (docs/openfast.md): a CableDyn
+!> model driven through the core C ABI as OpenFAST drives MoorDyn-F. The platform's interface
+!> node (one 6-DOF motion) carries the deck's Coupled points rigidly; the committed state is
+!> the whole model as checkpoint bytes in one allocatable array (OpenFAST keeps it in
+!> x%states), so a correction re-runs a step from the bytes and a restart continues from them.
+!>
+!> - cd_md_init: the deck with the host's g, rhoW, WtrDepth, PtfmInit and TMax; the CableDyn
+!>   step (the largest multiple of the glue DT not above the deck's dtM, 0.1 s by default).
+!> - cd_md_update_states(t, n, inputs, times, state): the state from t to t + DT. At a CableDyn
+!>   commit the model steps from the committed state with the inputs interpolated in time to
+!>   the commit (InterpOrder 1 and 2); between commits nothing moves and the loads are held.
+!> - cd_md_calc_output(t, u, state): force and moment on the platform about the interface node,
+!>   a function of (t, u, state) only.
+!> - cd_md_jacobian_input: dY/du (6 x 18) from the library's analytic load derivatives.
+!>
+!> The library handle is scratch: every call restores the state bytes first. A core whose
+!> handle this process did not create (OpenFAST restores the adapter's data from a checkpoint
+!> file without calling Init) rebuilds it from the run deck it keeps.
+module cabledyn_md_core
+  use, intrinsic :: iso_c_binding, only: c_ptr, c_null_ptr, c_int, c_int8_t, c_int64_t, c_double, &
+                                         c_bool, c_associated
+  use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
+  use cabledyn_capi
+  use cabledyn_md_kinematics
+  use cabledyn_md_deck
+  implicit none
+  private
+
+  integer, parameter :: dp = c_double
+
+  !> Status values, those of OpenFAST's NWTC library (ErrID_None ... ErrID_Fatal).
+  integer, parameter, public :: CD_MD_OK = 0, CD_MD_INFO = 1, CD_MD_WARN = 2, CD_MD_SEVERE = 3, &
+                                CD_MD_FATAL = 4
+  !> Bytes of the adapter's header in front of the library's checkpoint record.
+  integer, parameter, public :: CD_MD_HEADER_BYTES = 120
+
+  !> What the host owns (OpenFAST's MD_InitInputType values).
+  type, public :: cd_md_host
+    real(dp) :: g = 9.80665_dp, rho_w = 1025, water_depth = 0
+    real(dp) :: platform_init(6) = 0 ! PtfmInit: surge, sway, heave (m), roll, pitch, yaw (rad)
+    real(dp) :: t_max = 0, dt_glue = 0, t_start = 0
+  end type
+
+  type, public :: cd_md_core
+    type(c_ptr) :: handle = c_null_ptr
+    integer(c_int64_t) :: token = 0 ! this process's registry token for handle (0: none)
+    integer :: n_dof = 0, n_sub = 0, n_commits = 0
+    real(dp) :: dt_glue = 0, dt_cd = 0, t_start = 0
+    integer, allocatable :: driven_block(:) ! coupled-vector blocks the platform carries
+    real(dp), allocatable :: arm(:, :) ! (3, n driven): those points in platform axes (m)
+    real(dp), allocatable :: q_rest(:) ! the coupled vector at rest (anchors' positions)
+    character(len=:), allocatable :: run_deck, run_deck_text, step_note
+    type(cd_md_motion) :: initial_pose
+  end type
+
+  !> What the adapter's header says of a state: its CableDyn step count and the interface pose
+  !> it was committed at.
+  type :: cd_md_pose_record
+    integer :: step = -1
+    real(dp) :: r(3) = 0, rot(3, 3) = 0
+  end type
+
+  public :: cd_md_init, cd_md_update_states, cd_md_calc_output, cd_md_jacobian_input, cd_md_end
+  public :: cd_md_committed_step
+
+  ! The handles this process created, with their tokens: a core restored from a checkpoint file
+  ! carries a handle value from another process, which must never be used.
+  type(c_ptr), allocatable, save :: owned_handles(:)
+  integer(c_int64_t), allocatable, save :: owned_tokens(:)
+  integer(c_int64_t), save :: last_token = 0
+
+contains
+
+  !> Reads the deck, applies the host's values, solves the statics with the platform at
+  !> PtfmInit and writes the initial state. err_stat CD_MD_WARN carries the step note when the
+  !> deck's dtM was changed.
+  subroutine cd_md_init(core, deck_path, host, state, err_stat, err_msg)
+    type(cd_md_core), intent(out) :: core
+    character(len=*), intent(in) :: deck_path
+    type(cd_md_host), intent(in) :: host
+    integer(c_int8_t), allocatable, intent(out) :: state(:)
+    integer, intent(out) :: err_stat
+    character(len=:), allocatable, intent(out) :: err_msg
+    type(cd_md_deck_info) :: deck
+    logical :: warn, ok
+    integer :: n_glue
+    character(len=32) :: count_text
+
+    err_stat = CD_MD_FATAL
+    if (.not. all(ieee_is_finite([host%g, host%rho_w, host%water_depth, host%t_max, host%dt_glue, &
+                               host%t_start, host%platform_init]))) then
+      err_msg = "CableDyn: the host's g, rhoW, WtrDepth, TMax, DT and PtfmInit must be finite"
+      return
+    end if
+    call cd_md_read_deck(deck_path, deck, err_msg)
+    if (len(err_msg) > 0) return
+    call cd_md_choose_step(host%dt_glue, deck%has_dtm, deck%dtm, core%n_sub, core%dt_cd, &
+                           core%step_note, warn, ok)
+    if (.not. ok) then
+      err_msg = "CableDyn: " // core%step_note
+      return
+    end if
+    core%dt_glue = host%dt_glue
+    core%t_start = host%t_start
+    ! OpenFAST's last glue step ends at ceiling((TMax - t_initial) / DT) DT; it must commit.
+    n_glue = ceiling((host%t_max - host%t_start) / host%dt_glue)
+    if (host%t_max < host%t_start .or. mod(n_glue, core%n_sub) /= 0) then
+      write (count_text, '(i0, " glue steps")') n_glue
+      err_msg = "CableDyn: TMax = " // real_text(host%t_max) // " s (" // trim(count_text) // &
+          ") does not end on a CableDyn step boundary: " // core%step_note // &
+          "; choose TMax as a whole number of CableDyn steps"
+      return
+    end if
+    core%n_commits = n_glue / core%n_sub
+    core%initial_pose%r = host%platform_init(1:3)
+    core%initial_pose%rot = rotation_from_platform_angles(host%platform_init(4:6))
+    core%run_deck_text = cd_md_run_copy(deck, host%g, host%rho_w, host%water_depth, core%dt_cd, &
+                                        core%n_commits * core%dt_cd, core%initial_pose)
+    call next_token(core)
+    write (count_text, '(i0)') core%token
+    core%run_deck = deck_path // ".CableDyn-run-" // trim(count_text) // ".dat"
+    call build_model(core, err_msg)
+    if (len(err_msg) > 0) return
+    call map_coupled_points(core, deck, err_msg)
+    if (len(err_msg) > 0) return
+    call pack_state(core, 0, core%initial_pose, state, err_msg)
+    if (len(err_msg) > 0) return
+    err_stat = CD_MD_OK
+    err_msg = core%step_note
+    if (warn) err_stat = CD_MD_WARN
+  end subroutine
+
+  !> OpenFAST's UpdateStates for glue step n (t = t_start + n DT): advances state from t to
+  !> t + DT. inputs(k) is the interface motion at times(k) (InterpOrder + 1 of them).
+  subroutine cd_md_update_states(core, t, n, inputs, times, state, err_stat, err_msg)
+    type(cd_md_core), intent(inout) :: core
+    real(dp), intent(in) :: t
+    integer, intent(in) :: n
+    type(cd_md_motion), intent(in) :: inputs(:)
+    real(dp), intent(in) :: times(:)
+    integer(c_int8_t), allocatable, intent(inout) :: state(:)
+    integer, intent(out) :: err_stat
+    character(len=:), allocatable, intent(out) :: err_msg
+    type(cd_md_motion) :: target
+    type(cd_md_pose_record) :: committed
+    real(dp) :: t_target
+    real(dp), allocatable :: q(:), v(:), a(:)
+    logical(c_bool) :: converged, stalled
+    integer(c_int) :: status, n_iter
+    logical :: ok
+    integer :: commit, k
+
+    err_stat = CD_MD_FATAL
+    call read_header(state, committed, err_msg)
+    if (len(err_msg) > 0) return
+    if (n < 0) then
+      err_msg = "CableDyn UpdateStates: the glue step index must be >= 0 (value: " // int_text(n) // ")"
+      return
+    end if
+    err_stat = CD_MD_OK
+    err_msg = ""
+    ! Between commits the model does not move: its loads are held (docs/openfast.md).
+    if (mod(n + 1, core%n_sub) /= 0) return
+    err_stat = CD_MD_FATAL
+    commit = (n + 1) / core%n_sub
+    t_target = core%t_start + commit * core%dt_cd
+    if (committed%step /= commit - 1) then
+      err_msg = "CableDyn UpdateStates at t = " // real_text(t) // " s (glue step " // int_text(n) // &
+          ") steps from the CableDyn state of t = " // real_text(core%t_start + (commit - 1) * core%dt_cd) // &
+          " s, but the state it was given is that of t = " // &
+          real_text(core%t_start + committed%step * core%dt_cd) // " s"
+      return
+    end if
+    if (abs(t + core%dt_glue - t_target) > 1.0e-6_dp * core%dt_glue) then
+      err_msg = "CableDyn UpdateStates: t = " // real_text(t) // " s is not glue step " // int_text(n) // &
+          " of DT = " // real_text(core%dt_glue) // " s"
+      return
+    end if
+    ! OpenFAST's input times are t_initial + k DT; the commit time computed here may differ
+    ! from them in the last bit, and the model is sensitive enough to show it: an input time
+    ! within rounding of the commit is the commit.
+    do k = 1, size(times)
+      if (abs(times(k) - t_target) <= 1.0e-6_dp * core%dt_glue) t_target = times(k)
+    end do
+    call interpolate_motion(inputs, times, t_target, target, ok)
+    if (.not. ok) then
+      err_msg = "CableDyn UpdateStates: the inputs need 1 to 3 distinct times, one motion each"
+      return
+    end if
+    call attach(core, state, err_msg)
+    if (len(err_msg) > 0) return
+    allocate(q(core%n_dof), v(core%n_dof), a(core%n_dof))
+    call coupled_motion(core, target, q, v, a)
+    call CableDyn_Step(core%handle, core%dt_cd, q, v, a, core%n_dof, converged, stalled, n_iter, status)
+    if (status /= CD_C_OK) then
+      err_msg = "CableDyn step to t = " // real_text(t_target) // " s failed: " // &
+          cabledyn_last_error(core%handle)
+      return
+    end if
+    call pack_state(core, commit, target, state, err_msg)
+    if (len(err_msg) > 0) return
+    err_stat = CD_MD_OK
+    if (.not. converged) then
+      err_stat = CD_MD_WARN
+      err_msg = "CableDyn step to t = " // real_text(t_target) // &
+          " s did not converge; the model advanced with its best iterate (" // int_text(int(n_iter)) // &
+          " Newton iterations)"
+    end if
+  end subroutine
+
+  !> OpenFAST's CalcOutput: the cables' force (N) and moment (N m, about the interface node) on
+  !> the platform. At the committed time, the loads of the committed state with the Coupled
+  !> points at u's motion (the interior accelerations re-solved unless u is the committed
+  !> motion itself); between commits the committed loads, held.
+  subroutine cd_md_calc_output(core, t, u, state, force, moment, err_stat, err_msg)
+    type(cd_md_core), intent(inout) :: core
+    real(dp), intent(in) :: t
+    type(cd_md_motion), intent(in) :: u
+    integer(c_int8_t), allocatable, intent(in) :: state(:)
+    real(dp), intent(out) :: force(3), moment(3)
+    integer, intent(out) :: err_stat
+    character(len=:), allocatable, intent(out) :: err_msg
+    real(dp), allocatable :: loads(:)
+    real(dp) :: rot(3, 3)
+    integer(c_int) :: status
+
+    force = 0
+    moment = 0
+    err_stat = CD_MD_FATAL
+    allocate(loads(core%n_dof))
+    call evaluate(core, t, u, state, rot, loads, err_msg)
+    if (len(err_msg) > 0) return
+    call CableDyn_CalcOutput(core%handle, loads, core%n_dof, status)
+    if (status /= CD_C_OK) then
+      err_msg = "CableDyn CalcOutput: " // cabledyn_last_error(core%handle)
+      return
+    end if
+    call platform_loads(core, rot, loads, force, moment)
+    err_stat = CD_MD_OK
+  end subroutine
+
+  !> dY/du of cd_md_calc_output: rows Fx Fy Fz Mx My Mz; columns the interface motion as
+  !> OpenFAST orders a motion mesh node: translation (3), rotation (3: a small rotation dtheta
+  !> in global axes, rot -> exp([dtheta]x) rot), velocity, angular velocity, acceleration,
+  !> angular acceleration. From the library's analytic derivatives through the rigid carriage;
+  !> zero between commits (the loads are held). force and moment are the loads at u.
+  subroutine cd_md_jacobian_input(core, t, u, state, dydu, force, moment, err_stat, err_msg)
+    type(cd_md_core), intent(inout) :: core
+    real(dp), intent(in) :: t
+    type(cd_md_motion), intent(in) :: u
+    integer(c_int8_t), allocatable, intent(in) :: state(:)
+    real(dp), intent(out) :: dydu(6, 18), force(3), moment(3)
+    integer, intent(out) :: err_stat
+    character(len=:), allocatable, intent(out) :: err_msg
+    real(dp), allocatable :: q(:), v(:), a(:), loads(:), jq(:, :), jv(:, :), ja(:, :), added(:, :)
+    real(dp) :: rot(3, 3), g(3, 18), s(3, 3), w(3, 3), al(3, 3), arm_i(3), arm_j(3)
+    real(dp) :: kq(3, 3), kv(3, 3), ka(3, 3)
+    integer(c_int) :: status
+    integer :: i, j, b, c, n
+
+    dydu = 0
+    force = 0
+    moment = 0
+    err_stat = CD_MD_FATAL
+    n = core%n_dof
+    allocate(loads(n))
+    if (.not. at_commit(core, t, state, err_msg)) then
+      if (len(err_msg) > 0) return
+      call cd_md_calc_output(core, t, u, state, force, moment, err_stat, err_msg)
+      return
+    end if
+    call evaluate(core, t, u, state, rot, loads, err_msg)
+    if (len(err_msg) > 0) return
+    allocate(q(n), v(n), a(n), jq(n, n), jv(n, n), ja(n, n), added(n, n))
+    call coupled_motion(core, u, q, v, a)
+    call CableDyn_CalcOutputDerivatives(core%handle, q, v, a, n, 0.0_dp, loads, jq, jv, ja, added, status)
+    if (status /= CD_C_OK) then
+      err_msg = "CableDyn JacobianPInput: " // cabledyn_last_error(core%handle)
+      return
+    end if
+    w = skew(u%omega)
+    al = skew(u%alpha)
+    do i = 1, size(core%driven_block)
+      b = core%driven_block(i)
+      arm_i = matmul(rot, core%arm(:, i))
+      g = 0
+      do j = 1, size(core%driven_block)
+        c = core%driven_block(j)
+        arm_j = matmul(rot, core%arm(:, j))
+        s = skew(arm_j)
+        kq = jq(3 * b - 2:3 * b, 3 * c - 2:3 * c)
+        kv = jv(3 * b - 2:3 * b, 3 * c - 2:3 * c)
+        ka = ja(3 * b - 2:3 * b, 3 * c - 2:3 * c)
+        ! Point j: dx = dr - S dtheta; dv = dv0 - W S dtheta - S domega;
+        ! da = da0 - (Al + W W) S dtheta - (skew(omega x s) + W S) domega - S dalpha.
+        g(:, 1:3) = g(:, 1:3) + kq
+        g(:, 4:6) = g(:, 4:6) - matmul(kq, s) - matmul(kv, matmul(w, s)) &
+            - matmul(ka, matmul(al + matmul(w, w), s))
+        g(:, 7:9) = g(:, 7:9) + kv
+        g(:, 10:12) = g(:, 10:12) - matmul(kv, s) - matmul(ka, skew(cross(u%omega, arm_j)) + matmul(w, s))
+        g(:, 13:15) = g(:, 13:15) + ka
+        g(:, 16:18) = g(:, 16:18) - matmul(ka, s)
+      end do
+      dydu(1:3, :) = dydu(1:3, :) + g
+      dydu(4:6, :) = dydu(4:6, :) + matmul(skew(arm_i), g)
+      ! The arm turns with the platform: d(s x L) includes (dtheta x s) x L = [L]x [s]x dtheta.
+      dydu(4:6, 4:6) = dydu(4:6, 4:6) + matmul(skew(loads(3 * b - 2:3 * b)), skew(arm_i))
+    end do
+    call platform_loads(core, rot, loads, force, moment)
+    err_stat = CD_MD_OK
+  end subroutine
+
+  !> Releases the library handle (the state bytes stay the caller's).
+  subroutine cd_md_end(core)
+    type(cd_md_core), intent(inout) :: core
+    integer(c_int) :: status
+    integer :: i
+    if (owns(core)) then
+      call CableDyn_Close(core%handle, status)
+      do i = 1, size(owned_tokens)
+        if (owned_tokens(i) == core%token) owned_tokens(i) = 0
+      end do
+    end if
+    core%handle = c_null_ptr
+    core%token = 0
+  end subroutine
+
+  !> The CableDyn step count of a state (its time is t_start + count dt_cd); -1 if the bytes are
+  !> not a state.
+  integer function cd_md_committed_step(state)
+    integer(c_int8_t), allocatable, intent(in) :: state(:)
+    type(cd_md_pose_record) :: committed
+    character(len=:), allocatable :: err_msg
+    call read_header(state, committed, err_msg)
+    cd_md_committed_step = committed%step
+    if (len(err_msg) > 0) cd_md_committed_step = -1
+  end function
+
+  ! ---- internals ------------------------------------------------------------------------------
+
+  !> Restores state into the handle and, at the committed time, moves the Coupled points to
+  !> u's motion (unless it is the committed motion, whose loads are the step's own). rot is the
+  !> platform rotation the loads' arms turn with.
+  subroutine evaluate(core, t, u, state, rot, loads, err_msg)
+    type(cd_md_core), intent(inout) :: core
+    real(dp), intent(in) :: t
+    type(cd_md_motion), intent(in) :: u
+    integer(c_int8_t), allocatable, intent(in) :: state(:)
+    real(dp), intent(out) :: rot(3, 3), loads(:)
+    character(len=:), allocatable, intent(out) :: err_msg
+    type(cd_md_pose_record) :: committed
+    real(dp), allocatable :: q(:), v(:), a(:), qc(:), vc(:), ac(:)
+    integer(c_int) :: status
+    logical :: commit_time
+
+    loads = 0
+    commit_time = at_commit(core, t, state, err_msg)
+    if (len(err_msg) > 0) return
+    call read_header(state, committed, err_msg)
+    if (len(err_msg) > 0) return
+    call attach(core, state, err_msg)
+    if (len(err_msg) > 0) return
+    rot = committed%rot
+    if (.not. commit_time) return
+    rot = u%rot
+    allocate(q(core%n_dof), v(core%n_dof), a(core%n_dof), qc(core%n_dof), vc(core%n_dof), ac(core%n_dof))
+    call coupled_motion(core, u, q, v, a)
+    call CableDyn_GetCoupledMotion(core%handle, qc, vc, ac, core%n_dof, status)
+    if (status == CD_C_OK .and. all(q == qc) .and. all(v == vc) .and. all(a == ac)) return
+    call CableDyn_UpdateStates(core%handle, q, v, a, core%n_dof, status)
+    if (status /= CD_C_OK) err_msg = "CableDyn CalcOutput: " // cabledyn_last_error(core%handle)
+  end subroutine
+
+  !> True if t is the state's committed time; false between commits. err_msg is set for a t
+  !> outside [committed time, next commit).
+  logical function at_commit(core, t, state, err_msg)
+    type(cd_md_core), intent(in) :: core
+    real(dp), intent(in) :: t
+    integer(c_int8_t), allocatable, intent(in) :: state(:)
+    character(len=:), allocatable, intent(out) :: err_msg
+    type(cd_md_pose_record) :: committed
+    real(dp) :: t_c, slack
+    at_commit = .false.
+    call read_header(state, committed, err_msg)
+    if (len(err_msg) > 0) return
+    t_c = core%t_start + committed%step * core%dt_cd
+    slack = 1.0e-6_dp * core%dt_glue
+    at_commit = abs(t - t_c) <= slack
+    if (t < t_c - slack .or. t > t_c + core%dt_cd - slack) then
+      if (.not. at_commit) err_msg = "CableDyn CalcOutput at t = " // real_text(t) // &
+          " s was given the CableDyn state of t = " // real_text(t_c) // " s (its step is " // &
+          real_text(core%dt_cd) // " s)"
+    end if
+  end function
+
+  !> The whole coupled vector for interface motion m: carried points, others at rest.
+  subroutine coupled_motion(core, m, q, v, a)
+    type(cd_md_core), intent(in) :: core
+    type(cd_md_motion), intent(in) :: m
+    real(dp), intent(out) :: q(:), v(:), a(:)
+    integer :: i, b
+    q = core%q_rest
+    v = 0
+    a = 0
+    do i = 1, size(core%driven_block)
+      b = core%driven_block(i)
+      call carry_point(m, core%arm(:, i), q(3 * b - 2:3 * b), v(3 * b - 2:3 * b), a(3 * b - 2:3 * b))
+    end do
+  end subroutine
+
+  !> Sum of the carried points' loads, and their moment about the interface node.
+  subroutine platform_loads(core, rot, loads, force, moment)
+    type(cd_md_core), intent(in) :: core
+    real(dp), intent(in) :: rot(3, 3), loads(:)
+    real(dp), intent(out) :: force(3), moment(3)
+    integer :: i, b
+    force = 0
+    moment = 0
+    do i = 1, size(core%driven_block)
+      b = core%driven_block(i)
+      force = force + loads(3 * b - 2:3 * b)
+      moment = moment + cross(matmul(rot, core%arm(:, i)), loads(3 * b - 2:3 * b))
+    end do
+  end subroutine
+
+  !> Creates the handle and builds the model from the run deck (written, read, removed).
+  subroutine build_model(core, err_msg)
+    type(cd_md_core), intent(inout) :: core
+    character(len=:), allocatable, intent(out) :: err_msg
+    integer(c_int) :: status
+    call cd_md_write_text(core%run_deck, core%run_deck_text, err_msg)
+    if (len(err_msg) > 0) return
+    call CableDyn_Create(core%handle, status)
+    if (status == CD_C_OK) call cabledyn_init_deck(core%handle, core%run_deck, status)
+    call cd_md_delete_file(core%run_deck)
+    if (status /= CD_C_OK) then
+      err_msg = "CableDyn Init: " // cabledyn_last_error(core%handle) // &
+          " (the run copy of the MooringFile carries the host's values; docs/openfast.md)"
+      call CableDyn_Close(core%handle, status)
+      return
+    end if
+    core%n_dof = CableDyn_NCoupledDOF(core%handle, status)
+    call register(core)
+  end subroutine
+
+  !> The coupled-vector blocks of the deck's attached points (POINTS order), which of them the
+  !> platform carries, and their arms in platform axes as the deck writes them.
+  subroutine map_coupled_points(core, deck, err_msg)
+    type(cd_md_core), intent(inout) :: core
+    type(cd_md_deck_info), intent(in) :: deck
+    character(len=:), allocatable, intent(out) :: err_msg
+    real(dp), allocatable :: v(:), a(:)
+    real(dp) :: position(3)
+    integer(c_int) :: status, n_points, id, n_nodes, subtype
+    integer :: k, b, n_blocks
+    integer, allocatable :: driven(:)
+    real(dp), allocatable :: arms(:, :)
+
+    err_msg = ""
+    n_points = CableDyn_NPoints(core%handle, status)
+    if (n_points /= size(deck%points)) then
+      err_msg = "CableDyn Init: the library reads " // int_text(int(n_points)) // " POINTS rows in " // &
+          deck%path // ", the adapter " // int_text(size(deck%points))
+      return
+    end if
+    allocate(core%q_rest(core%n_dof), v(core%n_dof), a(core%n_dof))
+    call CableDyn_GetCoupledMotion(core%handle, core%q_rest, v, a, core%n_dof, status)
+    n_blocks = core%n_dof / 3
+    allocate(driven(0), arms(3, 0))
+    b = 1
+    do k = 1, n_points
+      call CableDyn_GetObjectInfo(core%handle, CD_C_OBJ_POINT, k - 1, id, n_nodes, subtype, status)
+      call CableDyn_GetPointState(core%handle, k - 1, position, v(1:3), a(1:3), status)
+      if (deck%points(k)%coupled .neqv. (subtype == 2)) then
+        err_msg = "CableDyn Init: POINT " // int_text(int(id)) // " of type " // deck%points(k)%type_name // &
+            " is read differently by the adapter and the library"
+        return
+      end if
+      ! Blocks follow the attached points in POINTS order; an attached point's block holds its
+      ! position (docs/capi.md, "Coupled DOF layout").
+      if (b > n_blocks) cycle
+      if (n_blocks /= n_points .and. any(core%q_rest(3 * b - 2:3 * b) /= position)) cycle
+      if (deck%points(k)%coupled) then
+        driven = [driven, b]
+        arms = reshape([arms, deck%points(k)%position], [3, size(driven)])
+      end if
+      b = b + 1
+    end do
+    if (b /= n_blocks + 1) then
+      err_msg = "CableDyn Init: the coupled points of " // deck%path // " could not be matched to the library's layout"
+      return
+    end if
+    if (size(driven) == 0) then
+      err_msg = "CableDyn Init: " // deck%path // " has no Coupled or Vessel point attached to a line: " // &
+          "nothing connects the mooring to the platform"
+      return
+    end if
+    core%driven_block = driven
+    core%arm = arms
+  end subroutine
+
+  !> Makes the handle hold state: rebuilds the model if this process did not create the handle
+  !> (a core restored from a checkpoint file), then restores the bytes.
+  subroutine attach(core, state, err_msg)
+    type(cd_md_core), intent(inout) :: core
+    integer(c_int8_t), allocatable, intent(in) :: state(:)
+    character(len=:), allocatable, intent(out) :: err_msg
+    integer(c_int) :: status, n_dof
+    err_msg = ""
+    if (.not. owns(core)) then
+      n_dof = core%n_dof
+      call next_token(core)
+      call build_model(core, err_msg)
+      if (len(err_msg) > 0) return
+      if (core%n_dof /= n_dof) then
+        err_msg = "CableDyn: the rebuilt model has " // int_text(core%n_dof) // " coupled DOFs, the state " // &
+            int_text(int(n_dof))
+        return
+      end if
+    end if
+    call CableDyn_Restore(core%handle, state(CD_MD_HEADER_BYTES + 1:), &
+                          int(size(state) - CD_MD_HEADER_BYTES, c_int64_t), status)
+    if (status /= CD_C_OK) err_msg = "CableDyn: the state cannot be restored: " // cabledyn_last_error(core%handle)
+  end subroutine
+
+  !> state = header (magic "CDOF", version 1, committed step, committed pose, record size) and
+  !> the library's checkpoint record, reusing state's storage when its size fits.
+  subroutine pack_state(core, step, pose, state, err_msg)
+    type(cd_md_core), intent(in) :: core
+    integer, intent(in) :: step
+    type(cd_md_motion), intent(in) :: pose
+    integer(c_int8_t), allocatable, intent(inout) :: state(:)
+    character(len=:), allocatable, intent(out) :: err_msg
+    integer(c_int64_t) :: n_bytes
+    integer(c_int) :: status
+    integer(c_int8_t) :: mold(1)
+    err_msg = ""
+    call CableDyn_CheckpointSize(core%handle, n_bytes, status)
+    if (status /= CD_C_OK) then
+      err_msg = "CableDyn checkpoint: " // cabledyn_last_error(core%handle)
+      return
+    end if
+    if (allocated(state)) then
+      if (size(state, kind=c_int64_t) /= n_bytes + CD_MD_HEADER_BYTES) deallocate(state)
+    end if
+    if (.not. allocated(state)) allocate(state(n_bytes + CD_MD_HEADER_BYTES))
+    state(1:4) = transfer("CDOF", mold, 4)
+    state(5:8) = transfer(1_c_int, mold, 4)
+    state(9:16) = transfer(int(step, c_int64_t), mold, 8)
+    state(17:40) = transfer(pose%r, mold, 24)
+    state(41:112) = transfer(pose%rot, mold, 72)
+    state(113:120) = transfer(n_bytes, mold, 8)
+    call CableDyn_Checkpoint(core%handle, state(CD_MD_HEADER_BYTES + 1:), n_bytes, status)
+    if (status /= CD_C_OK) err_msg = "CableDyn checkpoint: " // cabledyn_last_error(core%handle)
+  end subroutine
+
+  subroutine read_header(state, committed, err_msg)
+    integer(c_int8_t), allocatable, intent(in) :: state(:)
+    type(cd_md_pose_record), intent(out) :: committed
+    character(len=:), allocatable, intent(out) :: err_msg
+    integer(c_int8_t) :: mold(1)
+    err_msg = ""
+    committed%step = -1
+    if (allocated(state)) then
+      if (size(state) > CD_MD_HEADER_BYTES) then
+        if (all(state(1:4) == transfer("CDOF", mold, 4)) .and. transfer(state(5:8), 1_c_int) == 1 .and. &
+            transfer(state(113:120), 1_c_int64_t) == size(state, kind=c_int64_t) - CD_MD_HEADER_BYTES) then
+          committed%step = int(transfer(state(9:16), 1_c_int64_t))
+          committed%r = transfer(state(17:40), committed%r)
+          committed%rot = reshape(transfer(state(41:112), [0.0_dp], 9), [3, 3])
+          return
+        end if
+      end if
+    end if
+    err_msg = "CableDyn: the state array is not a CableDyn adapter state (header CDOF, version 1)"
+  end subroutine
+
+  logical function owns(core)
+    type(cd_md_core), intent(in) :: core
+    integer :: i
+    owns = .false.
+    if (core%token == 0 .or. .not. allocated(owned_tokens)) return
+    do i = 1, size(owned_tokens)
+      if (owned_tokens(i) == core%token) owns = c_associated(owned_handles(i), core%handle)
+    end do
+  end function
+
+  subroutine next_token(core)
+    type(cd_md_core), intent(inout) :: core
+    !$omp critical (cabledyn_md_registry)
+    last_token = last_token + 1
+    core%token = last_token
+    !$omp end critical (cabledyn_md_registry)
+  end subroutine
+
+  subroutine register(core)
+    type(cd_md_core), intent(in) :: core
+    !$omp critical (cabledyn_md_registry)
+    if (.not. allocated(owned_tokens)) then
+      allocate(owned_tokens(0), owned_handles(0))
+    end if
+    owned_tokens = [owned_tokens, core%token]
+    owned_handles = [owned_handles, core%handle]
+    !$omp end critical (cabledyn_md_registry)
+  end subroutine
+
+  function int_text(i) result(text)
+    integer, intent(in) :: i
+    character(len=:), allocatable :: text
+    character(len=16) :: buffer
+    write (buffer, '(i0)') i
+    text = trim(buffer)
+  end function
+
+  function real_text(x) result(text)
+    real(dp), intent(in) :: x
+    character(len=:), allocatable :: text
+    character(len=32) :: buffer
+    write (buffer, '(g0.6)') x
+    text = trim(adjustl(buffer))
+  end function
+
+end module cabledyn_md_core

@@ -1,0 +1,516 @@
+!> CableDyn as OpenFAST's mooring module, under the name OpenFAST's glue code already calls:
+!> `module MoorDyn` with MoorDyn-F's routine signatures over the adapter core
+!> (cabledyn_md_core.f90) and the types OpenFAST's registry tool generates from this folder's
+!> MoorDyn_Registry.txt (docs/openfast.md). One interface node per turbine carries the deck's
+!> Coupled points; x%states holds the whole CableDyn model as packed checkpoint bytes.
+!> Built only inside an OpenFAST tree (this folder's CMakeLists.txt); not compiled by CableDyn's
+!> own build, which tests the core below it.
+module MoorDyn
+  use MoorDyn_Types
+  use NWTC_Library
+  use, intrinsic :: iso_c_binding, only: c_int8_t, c_int64_t, c_double
+  use cabledyn_md_kinematics, only: cd_md_motion
+  use cabledyn_md_core
+  implicit none
+  private
+
+  type(ProgDesc), parameter :: MD_ProgDesc = ProgDesc('MoorDyn (CableDyn adapter)', 'v0.1.0', '2026-12-13')
+
+  public :: MD_Init, MD_UpdateStates, MD_CalcOutput, MD_CalcContStateDeriv, MD_End
+  public :: MD_JacobianPContState, MD_JacobianPInput, MD_JacobianPDiscState, MD_JacobianPConstrState
+
+  ! The adapter cores of this process, each with the (session, slot) of the MD_Init that made
+  ! it. A restart unpacks p in a new process without MD_Init: its (p%Session, p%Slot) is not
+  ! here, and the core is rebuilt from p's plain data once, then found again.
+  type(cd_md_core), allocatable, save :: cores(:)
+  integer(IntKi), allocatable, save :: origin_session(:), origin_slot(:)
+  integer(IntKi), save :: this_session = 0
+
+contains
+
+  subroutine MD_Init(InitInp, u, p, x, xd, z, other, y, m, DTcoupling, InitOut, ErrStat, ErrMsg)
+    type(MD_InitInputType), intent(in) :: InitInp
+    type(MD_InputType), intent(out) :: u
+    type(MD_ParameterType), intent(out) :: p
+    type(MD_ContinuousStateType), intent(out) :: x
+    type(MD_DiscreteStateType), intent(out) :: xd
+    type(MD_ConstraintStateType), intent(out) :: z
+    type(MD_OtherStateType), intent(out) :: other
+    type(MD_OutputType), intent(out) :: y
+    type(MD_MiscVarType), intent(out) :: m
+    real(DbKi), intent(inout) :: DTcoupling
+    type(MD_InitOutputType), intent(out) :: InitOut
+    integer(IntKi), intent(out) :: ErrStat
+    character(*), intent(out) :: ErrMsg
+    type(cd_md_core) :: core
+    type(cd_md_host) :: host
+    integer(c_int8_t), allocatable :: bytes(:)
+    integer :: status
+    character(len=:), allocatable :: message
+    integer(IntKi) :: ErrStat2
+    character(ErrMsgLen) :: ErrMsg2
+
+    ErrStat = ErrID_None
+    ErrMsg = ""
+    InitOut%Ver = MD_ProgDesc
+    call DispNVD(MD_ProgDesc)
+    if (InitInp%FarmSize > 0) then
+      call SetErrStat(ErrID_Fatal, "CableDyn does not carry FAST.Farm's farm-level mooring yet " // &
+                      "(Mod_SharedMooring); use it per turbine (CompMooring = 3)", ErrStat, ErrMsg, "MD_Init")
+      return
+    end if
+    if (.not. InitInp%UsePrimaryInputFile) then
+      call SetErrStat(ErrID_Fatal, "CableDyn reads its deck from InitInp%FileName", ErrStat, ErrMsg, "MD_Init")
+      return
+    end if
+    host%g = InitInp%g
+    host%rho_w = InitInp%rhoW
+    host%water_depth = InitInp%WtrDepth
+    host%platform_init = InitInp%PtfmInit(:, 1)
+    host%t_max = InitInp%Tmax
+    host%dt_glue = DTcoupling
+    host%t_start = 0
+    call cd_md_init(core, trim(InitInp%FileName), host, bytes, status, message)
+    if (status >= CD_MD_SEVERE) then
+      call SetErrStat(ErrID_Fatal, message, ErrStat, ErrMsg, "MD_Init")
+      return
+    end if
+    call WrScr(" " // message)
+    if (status == CD_MD_WARN) call SetErrStat(ErrID_Warn, message, ErrStat, ErrMsg, "MD_Init")
+
+    call keep_core(core, p)
+    call save_plain_data(core, p)
+    p%RootName = trim(InitInp%RootName) // ".MD"
+    p%VisMeshes = .false. ! no line meshes yet
+    p%nTurbines = 1
+    call AllocAry(p%nCpldPoints, 1, "p%nCpldPoints", ErrStat2, ErrMsg2); if (Failed()) return
+    p%nCpldPoints(1) = size(core%driven_block)
+    allocate(p%VisRodsDiam(0))
+    call pack_words(bytes, x%states)
+
+    call interface_meshes(core, u, y, ErrStat2, ErrMsg2); if (Failed()) return
+    allocate(u%DeltaL(0), u%DeltaLdot(0), InitOut%CableCChanRqst(0))
+    p%NumOuts = 0
+    allocate(y%WriteOutput(0), InitOut%WriteOutputHdr(0), InitOut%WriteOutputUnt(0))
+    allocate(m%dxdt_lin%states(0))
+    xd%dummy = 0
+    z%dummy = 0
+    other%dummy = 0
+    call init_vars(InitOut%Vars, u, y, m, InitInp%Linearize, ErrStat2, ErrMsg2); if (Failed()) return
+
+  contains
+    logical function Failed()
+      call SetErrStat(ErrStat2, ErrMsg2, ErrStat, ErrMsg, "MD_Init")
+      Failed = ErrStat >= AbortErrLev
+    end function
+  end subroutine
+
+  subroutine MD_UpdateStates(t, n, u, t_array, p, x, xd, z, other, m, ErrStat, ErrMsg)
+    real(DbKi), intent(in) :: t
+    integer(IntKi), intent(in) :: n
+    type(MD_InputType), intent(inout) :: u(:)
+    real(DbKi), intent(in) :: t_array(:)
+    type(MD_ParameterType), intent(inout) :: p
+    type(MD_ContinuousStateType), intent(inout) :: x
+    type(MD_DiscreteStateType), intent(inout) :: xd
+    type(MD_ConstraintStateType), intent(inout) :: z
+    type(MD_OtherStateType), intent(inout) :: other
+    type(MD_MiscVarType), intent(inout) :: m
+    integer(IntKi), intent(out) :: ErrStat
+    character(*), intent(out) :: ErrMsg
+    type(cd_md_motion) :: motions(size(u))
+    integer(c_int8_t), allocatable :: bytes(:)
+    integer :: k, status, slot
+    character(len=:), allocatable :: message
+
+    ErrStat = ErrID_None
+    ErrMsg = ""
+    slot = core_slot(p)
+    do k = 1, size(u)
+      motions(k) = interface_motion(u(k)%CoupledKinematics(1))
+    end do
+    call unpack_words(x%states, bytes)
+    call cd_md_update_states(cores(slot), t, int(n), motions, real(t_array, c_double), bytes, status, message)
+    if (status /= CD_MD_OK) call SetErrStat(status, message, ErrStat, ErrMsg, "MD_UpdateStates")
+    if (status >= CD_MD_SEVERE) return
+    call pack_words(bytes, x%states)
+  end subroutine
+
+  subroutine MD_CalcOutput(t, u, p, x, xd, z, other, y, m, ErrStat, ErrMsg)
+    real(DbKi), intent(in) :: t
+    type(MD_InputType), intent(in) :: u
+    type(MD_ParameterType), intent(in) :: p
+    type(MD_ContinuousStateType), intent(in) :: x
+    type(MD_DiscreteStateType), intent(in) :: xd
+    type(MD_ConstraintStateType), intent(in) :: z
+    type(MD_OtherStateType), intent(in) :: other
+    type(MD_OutputType), intent(inout) :: y
+    type(MD_MiscVarType), intent(inout) :: m
+    integer(IntKi), intent(inout) :: ErrStat
+    character(*), intent(inout) :: ErrMsg
+    integer(c_int8_t), allocatable :: bytes(:)
+    real(c_double) :: force(3), moment(3)
+    integer :: status, slot
+    character(len=:), allocatable :: message
+
+    ErrStat = ErrID_None
+    ErrMsg = ""
+    slot = core_slot(p)
+    call unpack_words(x%states, bytes)
+    call cd_md_calc_output(cores(slot), t, interface_motion(u%CoupledKinematics(1)), bytes, force, moment, &
+                           status, message)
+    if (status /= CD_MD_OK) call SetErrStat(status, message, ErrStat, ErrMsg, "MD_CalcOutput")
+    if (status >= CD_MD_SEVERE) return
+    y%CoupledLoads(1)%Force(:, 1) = real(force, ReKi)
+    y%CoupledLoads(1)%Moment(:, 1) = real(moment, ReKi)
+  end subroutine
+
+  !> CableDyn's state is not a vector of node positions and velocities: no continuous state is
+  !> registered, and the derivative is empty.
+  subroutine MD_CalcContStateDeriv(t, u, p, x, xd, z, other, m, dxdt, ErrStat, ErrMsg)
+    real(DbKi), intent(in) :: t
+    type(MD_InputType), intent(in) :: u
+    type(MD_ParameterType), intent(in) :: p
+    type(MD_ContinuousStateType), intent(in) :: x
+    type(MD_DiscreteStateType), intent(in) :: xd
+    type(MD_ConstraintStateType), intent(in) :: z
+    type(MD_OtherStateType), intent(in) :: other
+    type(MD_MiscVarType), intent(inout) :: m
+    type(MD_ContinuousStateType), intent(inout) :: dxdt
+    integer(IntKi), intent(out) :: ErrStat
+    character(*), intent(out) :: ErrMsg
+    ErrStat = ErrID_None
+    ErrMsg = ""
+    if (allocated(dxdt%states)) deallocate(dxdt%states)
+    allocate(dxdt%states(0))
+  end subroutine
+
+  subroutine MD_End(u, p, x, xd, z, other, y, m, ErrStat, ErrMsg)
+    type(MD_InputType), intent(inout) :: u
+    type(MD_ParameterType), intent(inout) :: p
+    type(MD_ContinuousStateType), intent(inout) :: x
+    type(MD_DiscreteStateType), intent(inout) :: xd
+    type(MD_ConstraintStateType), intent(inout) :: z
+    type(MD_OtherStateType), intent(inout) :: other
+    type(MD_OutputType), intent(inout) :: y
+    type(MD_MiscVarType), intent(inout) :: m
+    integer(IntKi), intent(out) :: ErrStat
+    character(*), intent(out) :: ErrMsg
+    integer(IntKi) :: ErrStat2
+    character(ErrMsgLen) :: ErrMsg2
+    ErrStat = ErrID_None
+    ErrMsg = ""
+    if (allocated(cores)) call cd_md_end(cores(core_slot(p)))
+    call MD_DestroyInput(u, ErrStat2, ErrMsg2)
+    call MD_DestroyParam(p, ErrStat2, ErrMsg2)
+    call MD_DestroyContState(x, ErrStat2, ErrMsg2)
+    call MD_DestroyDiscState(xd, ErrStat2, ErrMsg2)
+    call MD_DestroyConstrState(z, ErrStat2, ErrMsg2)
+    call MD_DestroyOtherState(other, ErrStat2, ErrMsg2)
+    call MD_DestroyOutput(y, ErrStat2, ErrMsg2)
+    call MD_DestroyMisc(m, ErrStat2, ErrMsg2)
+  end subroutine
+
+  !> dY/du from the library's analytic load derivatives (cd_md_jacobian_input): the rows are
+  !> CoupledLoads' force and moment, the columns CoupledKinematics' six motion fields in
+  !> OpenFAST's MotionFields order. No continuous state is registered, so dX/du is 0 x Nu.
+  subroutine MD_JacobianPInput(Vars, t, u, p, x, xd, z, OtherState, y, m, ErrStat, ErrMsg, dYdu, dXdu, dXddu, dZdu)
+    type(ModVarsType), intent(in) :: Vars
+    real(DbKi), intent(in) :: t
+    type(MD_InputType), intent(inout) :: u
+    type(MD_ParameterType), intent(in) :: p
+    type(MD_ContinuousStateType), intent(in) :: x
+    type(MD_DiscreteStateType), intent(in) :: xd
+    type(MD_ConstraintStateType), intent(in) :: z
+    type(MD_OtherStateType), intent(in) :: OtherState
+    type(MD_OutputType), intent(inout) :: y
+    type(MD_MiscVarType), intent(inout) :: m
+    integer(IntKi), intent(out) :: ErrStat
+    character(*), intent(out) :: ErrMsg
+    real(R8Ki), allocatable, optional, intent(inout) :: dYdu(:, :), dXdu(:, :), dXddu(:, :), dZdu(:, :)
+    integer(c_int8_t), allocatable :: bytes(:)
+    real(c_double) :: jacobian(6, 18), force(3), moment(3)
+    integer :: status, slot
+    character(len=:), allocatable :: message
+
+    ErrStat = ErrID_None
+    ErrMsg = ""
+    if (present(dYdu)) then
+      slot = core_slot(p)
+      call unpack_words(x%states, bytes)
+      call cd_md_jacobian_input(cores(slot), t, interface_motion(u%CoupledKinematics(1)), bytes, jacobian, &
+                                force, moment, status, message)
+      if (status /= CD_MD_OK) call SetErrStat(status, message, ErrStat, ErrMsg, "MD_JacobianPInput")
+      if (status >= CD_MD_SEVERE) return
+      if (.not. allocated(dYdu)) allocate(dYdu(m%Jac%Ny, m%Jac%Nu))
+      dYdu = 0
+      ! CoupledLoads then WriteOutput (none) in the rows; CoupledKinematics first in the columns.
+      dYdu(1:6, 1:18) = jacobian
+    end if
+    if (present(dXdu)) then
+      if (.not. allocated(dXdu)) allocate(dXdu(0, m%Jac%Nu))
+    end if
+    if (present(dXddu)) then
+      if (allocated(dXddu)) deallocate(dXddu)
+    end if
+    if (present(dZdu)) then
+      if (allocated(dZdu)) deallocate(dZdu)
+    end if
+  end subroutine
+
+  subroutine MD_JacobianPContState(Vars, t, u, p, x, xd, z, OtherState, y, m, ErrStat, ErrMsg, dYdx, dXdx, dXddx, dZdx)
+    type(ModVarsType), intent(in) :: Vars
+    real(DbKi), intent(in) :: t
+    type(MD_InputType), intent(inout) :: u
+    type(MD_ParameterType), intent(in) :: p
+    type(MD_ContinuousStateType), intent(in) :: x
+    type(MD_DiscreteStateType), intent(in) :: xd
+    type(MD_ConstraintStateType), intent(in) :: z
+    type(MD_OtherStateType), intent(in) :: OtherState
+    type(MD_OutputType), intent(inout) :: y
+    type(MD_MiscVarType), intent(inout) :: m
+    integer(IntKi), intent(out) :: ErrStat
+    character(*), intent(out) :: ErrMsg
+    real(R8Ki), allocatable, optional, intent(inout) :: dYdx(:, :), dXdx(:, :), dXddx(:, :), dZdx(:, :)
+    ErrStat = ErrID_None
+    ErrMsg = ""
+    if (present(dYdx)) then
+      if (.not. allocated(dYdx)) allocate(dYdx(m%Jac%Ny, 0))
+    end if
+    if (present(dXdx)) then
+      if (.not. allocated(dXdx)) allocate(dXdx(0, 0))
+    end if
+    if (present(dXddx)) then
+      if (allocated(dXddx)) deallocate(dXddx)
+    end if
+    if (present(dZdx)) then
+      if (allocated(dZdx)) deallocate(dZdx)
+    end if
+  end subroutine
+
+  subroutine MD_JacobianPDiscState(t, u, p, x, xd, z, OtherState, y, m, ErrStat, ErrMsg, dYdxd, dXdxd, dXddxd, dZdxd)
+    real(DbKi), intent(in) :: t
+    type(MD_InputType), intent(in) :: u
+    type(MD_ParameterType), intent(in) :: p
+    type(MD_ContinuousStateType), intent(in) :: x
+    type(MD_DiscreteStateType), intent(in) :: xd
+    type(MD_ConstraintStateType), intent(in) :: z
+    type(MD_OtherStateType), intent(in) :: OtherState
+    type(MD_OutputType), intent(inout) :: y
+    type(MD_MiscVarType), intent(inout) :: m
+    integer(IntKi), intent(out) :: ErrStat
+    character(*), intent(out) :: ErrMsg
+    real(R8Ki), allocatable, optional, intent(inout) :: dYdxd(:, :), dXdxd(:, :), dXddxd(:, :), dZdxd(:, :)
+    ErrStat = ErrID_None
+    ErrMsg = ""
+    if (present(dYdxd)) then
+      if (allocated(dYdxd)) deallocate(dYdxd)
+    end if
+    if (present(dXdxd)) then
+      if (allocated(dXdxd)) deallocate(dXdxd)
+    end if
+    if (present(dXddxd)) then
+      if (allocated(dXddxd)) deallocate(dXddxd)
+    end if
+    if (present(dZdxd)) then
+      if (allocated(dZdxd)) deallocate(dZdxd)
+    end if
+  end subroutine
+
+  subroutine MD_JacobianPConstrState(t, u, p, x, xd, z, OtherState, y, m, ErrStat, ErrMsg, dYdz, dXdz, dXddz, dZdz)
+    real(DbKi), intent(in) :: t
+    type(MD_InputType), intent(in) :: u
+    type(MD_ParameterType), intent(in) :: p
+    type(MD_ContinuousStateType), intent(in) :: x
+    type(MD_DiscreteStateType), intent(in) :: xd
+    type(MD_ConstraintStateType), intent(in) :: z
+    type(MD_OtherStateType), intent(in) :: OtherState
+    type(MD_OutputType), intent(inout) :: y
+    type(MD_MiscVarType), intent(inout) :: m
+    integer(IntKi), intent(out) :: ErrStat
+    character(*), intent(out) :: ErrMsg
+    real(R8Ki), allocatable, optional, intent(inout) :: dYdz(:, :), dXdz(:, :), dXddz(:, :), dZdz(:, :)
+    ErrStat = ErrID_None
+    ErrMsg = ""
+    if (present(dYdz)) then
+      if (allocated(dYdz)) deallocate(dYdz)
+    end if
+    if (present(dXdz)) then
+      if (allocated(dXdz)) deallocate(dXdz)
+    end if
+    if (present(dXddz)) then
+      if (allocated(dXddz)) deallocate(dXddz)
+    end if
+    if (present(dZdz)) then
+      if (allocated(dZdz)) deallocate(dZdz)
+    end if
+  end subroutine
+
+  ! ---- internals ------------------------------------------------------------------------------
+
+  !> The interface node's motion from a CoupledKinematics mesh node (Orientation is OpenFAST's
+  !> global-to-local DCM: the rotation is its transpose).
+  function interface_motion(mesh) result(motion)
+    type(MeshType), intent(in) :: mesh
+    type(cd_md_motion) :: motion
+    motion%r = real(mesh%Position(:, 1), c_double) + real(mesh%TranslationDisp(:, 1), c_double)
+    motion%rot = transpose(real(mesh%Orientation(:, :, 1), c_double))
+    motion%v = real(mesh%TranslationVel(:, 1), c_double)
+    motion%omega = real(mesh%RotationVel(:, 1), c_double)
+    motion%a = real(mesh%TranslationAcc(:, 1), c_double)
+    motion%alpha = real(mesh%RotationAcc(:, 1), c_double)
+  end function
+
+  !> One motion node at the platform reference point (the origin of the deck's platform axes),
+  !> at PtfmInit, and its sibling load mesh.
+  subroutine interface_meshes(core, u, y, ErrStat, ErrMsg)
+    type(cd_md_core), intent(in) :: core
+    type(MD_InputType), intent(inout) :: u
+    type(MD_OutputType), intent(inout) :: y
+    integer(IntKi), intent(out) :: ErrStat
+    character(*), intent(out) :: ErrMsg
+    real(R8Ki) :: identity(3, 3)
+    identity = 0
+    identity(1, 1) = 1; identity(2, 2) = 1; identity(3, 3) = 1
+    allocate(u%CoupledKinematics(1), y%CoupledLoads(1))
+    call MeshCreate(BlankMesh=u%CoupledKinematics(1), IOS=COMPONENT_INPUT, Nnodes=1, &
+                    TranslationDisp=.true., TranslationVel=.true., Orientation=.true., RotationVel=.true., &
+                    TranslationAcc=.true., RotationAcc=.true., ErrStat=ErrStat, ErrMess=ErrMsg)
+    if (ErrStat >= AbortErrLev) return
+    call MeshPositionNode(u%CoupledKinematics(1), 1, [0.0_ReKi, 0.0_ReKi, 0.0_ReKi], ErrStat, ErrMsg, identity)
+    if (ErrStat >= AbortErrLev) return
+    call MeshConstructElement(u%CoupledKinematics(1), ELEMENT_POINT, ErrStat, ErrMsg, 1)
+    if (ErrStat >= AbortErrLev) return
+    call MeshCommit(u%CoupledKinematics(1), ErrStat, ErrMsg)
+    if (ErrStat >= AbortErrLev) return
+    u%CoupledKinematics(1)%TranslationDisp(:, 1) = real(core%initial_pose%r, ReKi)
+    u%CoupledKinematics(1)%Orientation(:, :, 1) = transpose(real(core%initial_pose%rot, R8Ki))
+    u%CoupledKinematics(1)%TranslationVel = 0
+    u%CoupledKinematics(1)%RotationVel = 0
+    u%CoupledKinematics(1)%TranslationAcc = 0
+    u%CoupledKinematics(1)%RotationAcc = 0
+    call MeshCopy(SrcMesh=u%CoupledKinematics(1), DestMesh=y%CoupledLoads(1), CtrlCode=MESH_SIBLING, &
+                  IOS=COMPONENT_OUTPUT, Force=.true., Moment=.true., ErrStat=ErrStat, ErrMess=ErrMsg)
+  end subroutine
+
+  !> The module variables: CoupledKinematics (motion fields) in u, CoupledLoads (load fields)
+  !> in y, no continuous state (OpenFAST's mappings need the two mesh variables).
+  subroutine init_vars(Vars, u, y, m, Linearize, ErrStat, ErrMsg)
+    type(ModVarsType), intent(out) :: Vars
+    type(MD_InputType), intent(inout) :: u
+    type(MD_OutputType), intent(inout) :: y
+    type(MD_MiscVarType), intent(inout) :: m
+    logical, intent(in) :: Linearize
+    integer(IntKi), intent(out) :: ErrStat
+    character(*), intent(out) :: ErrMsg
+    allocate(Vars%x(0), Vars%u(0), Vars%y(0))
+    call MV_AddMeshVar(Vars%u, "CoupledKinematics", MotionFields, DatLoc(MD_u_CoupledKinematics, 1), &
+                       Mesh=u%CoupledKinematics(1), &
+                       Perturbs=[0.01_R8Ki, 0.01_R8Ki, 0.1_R8Ki, 0.1_R8Ki, 0.1_R8Ki, 0.1_R8Ki])
+    call MV_AddMeshVar(Vars%y, "CoupledLoads", LoadFields, DatLoc(MD_y_CoupledLoads, 1), Mesh=y%CoupledLoads(1))
+    call MV_InitVarsJac(Vars, m%Jac, Linearize, ErrStat, ErrMsg)
+  end subroutine
+
+  !> The slot of p's core in this process, rebuilt from p's plain data when p comes from
+  !> another session (a restart).
+  integer function core_slot(p)
+    type(MD_ParameterType), intent(in) :: p
+    type(cd_md_core) :: core
+    integer :: k
+    if (.not. allocated(cores)) allocate(cores(0), origin_session(0), origin_slot(0))
+    do k = 1, size(cores)
+      if (origin_session(k) == p%Session .and. origin_slot(k) == p%Slot) then
+        core_slot = k
+        return
+      end if
+    end do
+    core%n_dof = p%nDOF
+    core%n_sub = p%nSub
+    core%n_commits = p%nCommits
+    core%dt_glue = p%DTglue
+    core%dt_cd = p%DTcd
+    core%t_start = p%Tstart
+    core%driven_block = p%DrivenBlock
+    core%arm = real(p%Arm, c_double)
+    core%q_rest = real(p%QRest, c_double)
+    core%initial_pose%r = p%InitialPose(1:3)
+    core%initial_pose%rot = reshape(p%InitialPose(4:12), [3, 3])
+    core%run_deck = trim(p%RunDeck)
+    allocate(character(len=size(p%RunDeckText)) :: core%run_deck_text)
+    do k = 1, size(p%RunDeckText)
+      core%run_deck_text(k:k) = achar(p%RunDeckText(k))
+    end do
+    core%step_note = ""
+    ! token 0: the first call rebuilds the library handle from the run deck.
+    cores = [cores, core]
+    origin_session = [origin_session, p%Session]
+    origin_slot = [origin_slot, p%Slot]
+    core_slot = size(cores)
+  end function
+
+  subroutine keep_core(core, p)
+    type(cd_md_core), intent(in) :: core
+    type(MD_ParameterType), intent(inout) :: p
+    integer :: clock
+    if (this_session == 0) then
+      call system_clock(clock)
+      this_session = max(1, mod(abs(clock), huge(clock) - 1) + 1)
+    end if
+    if (.not. allocated(cores)) allocate(cores(0), origin_session(0), origin_slot(0))
+    cores = [cores, core]
+    p%Session = this_session
+    p%Slot = size(cores)
+    origin_session = [origin_session, p%Session]
+    origin_slot = [origin_slot, p%Slot]
+  end subroutine
+
+  subroutine save_plain_data(core, p)
+    type(cd_md_core), intent(in) :: core
+    type(MD_ParameterType), intent(inout) :: p
+    integer :: k
+    p%nDOF = core%n_dof
+    p%nSub = core%n_sub
+    p%nCommits = core%n_commits
+    p%DTglue = core%dt_glue
+    p%DTcd = core%dt_cd
+    p%Tstart = core%t_start
+    p%DrivenBlock = core%driven_block
+    p%Arm = core%arm
+    p%QRest = core%q_rest
+    p%InitialPose(1:3) = core%initial_pose%r
+    p%InitialPose(4:12) = reshape(core%initial_pose%rot, [9])
+    p%RunDeck = core%run_deck
+    allocate(p%RunDeckText(len(core%run_deck_text)))
+    do k = 1, len(core%run_deck_text)
+      p%RunDeckText(k) = iachar(core%run_deck_text(k:k))
+    end do
+  end subroutine
+
+  !> The state bytes in x%states, four to a 32-bit word (the header records the true length).
+  subroutine pack_words(bytes, words)
+    integer(c_int8_t), intent(in) :: bytes(:)
+    integer(IntKi), allocatable, intent(inout) :: words(:)
+    integer(c_int8_t) :: padded(4 * ((size(bytes) + 3) / 4))
+    padded = 0
+    padded(1:size(bytes)) = bytes
+    if (allocated(words)) then
+      if (size(words) /= size(padded) / 4) deallocate(words)
+    end if
+    if (.not. allocated(words)) allocate(words(size(padded) / 4))
+    words = transfer(padded, words)
+  end subroutine
+
+  subroutine unpack_words(words, bytes)
+    integer(IntKi), intent(in) :: words(:)
+    integer(c_int8_t), allocatable, intent(out) :: bytes(:)
+    integer(c_int8_t) :: all_bytes(4 * size(words))
+    integer :: n
+    all_bytes = transfer(words, all_bytes)
+    n = size(all_bytes)
+    ! The header's record size (bytes 113-120, after 120 header bytes) gives the true length.
+    if (n >= CD_MD_HEADER_BYTES) n = min(n, CD_MD_HEADER_BYTES + int(transfer(all_bytes(113:120), 1_c_int64_t)))
+    allocate(bytes(n))
+    bytes = all_bytes(1:n)
+  end subroutine
+
+end module MoorDyn

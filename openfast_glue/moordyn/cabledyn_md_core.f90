@@ -83,8 +83,8 @@ contains
     character(len=:), allocatable, intent(out) :: err_msg
     type(cd_md_deck_info) :: deck
     logical :: warn, ok
-    integer :: n_glue
-    character(len=32) :: count_text
+    integer :: n_glue, clock
+    character(len=48) :: count_text
 
     err_stat = CD_MD_FATAL
     if (.not. all(ieee_is_finite([host%g, host%rho_w, host%water_depth, host%t_max, host%dt_glue, &
@@ -117,7 +117,9 @@ contains
     core%run_deck_text = cd_md_run_copy(deck, host%g, host%rho_w, host%water_depth, core%dt_cd, &
                                         core%n_commits * core%dt_cd, core%initial_pose)
     call next_token(core)
-    write (count_text, '(i0)') core%token
+    ! The clock keeps two processes that read one deck at once from sharing a copy's name.
+    call system_clock(clock)
+    write (count_text, '(i0, "-", i0)') clock, core%token
     core%run_deck = deck_path // ".CableDyn-run-" // trim(count_text) // ".dat"
     call build_model(core, err_msg)
     if (len(err_msg) > 0) return

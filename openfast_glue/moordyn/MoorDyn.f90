@@ -486,51 +486,16 @@ contains
     end do
   end subroutine
 
-  !> The state bytes in x%states, six to a value: each value is the exact integer
-  !> sum b_k 256^k (k = 0..5, bytes unsigned), below 2^48, so it is never a NaN pattern and
-  !> survives any copy; the header records the true length.
   subroutine pack_words(bytes, words)
     integer(c_int8_t), intent(in) :: bytes(:)
     real(R8Ki), allocatable, intent(inout) :: words(:)
-    integer :: n_words, w, k, i
-    integer(c_int64_t) :: value
-    n_words = (size(bytes) + 5) / 6
-    if (allocated(words)) then
-      if (size(words) /= n_words) deallocate(words)
-    end if
-    if (.not. allocated(words)) allocate(words(n_words))
-    do w = 1, n_words
-      value = 0
-      do k = 5, 0, -1
-        i = 6 * (w - 1) + k + 1
-        value = 256 * value
-        if (i <= size(bytes)) value = value + iand(int(bytes(i), c_int64_t), 255_c_int64_t)
-      end do
-      words(w) = real(value, R8Ki)
-    end do
+    call cd_md_state_to_values(bytes, words)
   end subroutine
 
   subroutine unpack_words(words, bytes)
     real(R8Ki), intent(in) :: words(:)
     integer(c_int8_t), allocatable, intent(out) :: bytes(:)
-    integer(c_int8_t) :: all_bytes(6 * size(words))
-    integer(c_int64_t) :: value, byte
-    integer :: n, w, k
-    do w = 1, size(words)
-      value = int(words(w), c_int64_t)
-      do k = 1, 6
-        byte = iand(value, 255_c_int64_t)
-        if (byte > 127) byte = byte - 256
-        all_bytes(6 * (w - 1) + k) = int(byte, c_int8_t)
-        value = value / 256
-      end do
-    end do
-    n = size(all_bytes)
-    ! The header's record size (bytes 113-120, after 120 header bytes) gives the true length.
-    if (n >= CD_MD_HEADER_BYTES) &
-        n = max(0, min(n, CD_MD_HEADER_BYTES + int(transfer(all_bytes(113:120), 1_c_int64_t))))
-    allocate(bytes(n))
-    bytes = all_bytes(1:n)
+    call cd_md_values_to_state(words, bytes)
   end subroutine
 
 end module MoorDyn

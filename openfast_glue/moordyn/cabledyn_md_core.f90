@@ -61,7 +61,7 @@ module cabledyn_md_core
   end type
 
   public :: cd_md_init, cd_md_update_states, cd_md_calc_output, cd_md_jacobian_input, cd_md_end
-  public :: cd_md_committed_step
+  public :: cd_md_committed_step, cd_md_state_to_values, cd_md_values_to_state
 
   ! The handles this process created, with their tokens: a core restored from a checkpoint file
   ! carries a handle value from another process, which must never be used.
@@ -337,6 +337,56 @@ contains
     cd_md_committed_step = committed%step
     if (len(err_msg) > 0) cd_md_committed_step = -1
   end function
+
+  !> The state bytes as reals, for a host whose state arrays are real (OpenFAST's registry
+  !> allows only reals in x): six bytes to a value, the exact integer sum b_k 256^k (bytes
+  !> unsigned, k = 0..5) below 2^48, never a NaN pattern, so any copy keeps it bit for bit.
+  subroutine cd_md_state_to_values(state, values)
+    integer(c_int8_t), intent(in) :: state(:)
+    real(dp), allocatable, intent(inout) :: values(:)
+    integer :: n_values, w, k, i
+    integer(c_int64_t) :: word
+    n_values = (size(state) + 5) / 6
+    if (allocated(values)) then
+      if (size(values) /= n_values) deallocate(values)
+    end if
+    if (.not. allocated(values)) allocate(values(n_values))
+    do w = 1, n_values
+      word = 0
+      do k = 5, 0, -1
+        i = 6 * (w - 1) + k + 1
+        word = 256 * word
+        if (i <= size(state)) word = word + iand(int(state(i), c_int64_t), 255_c_int64_t)
+      end do
+      values(w) = real(word, dp)
+    end do
+  end subroutine
+
+  !> The inverse of cd_md_state_to_values; the header's record size gives the true length
+  !> (a value array that is not a state gives bytes that read_header refuses).
+  subroutine cd_md_values_to_state(values, state)
+    real(dp), intent(in) :: values(:)
+    integer(c_int8_t), allocatable, intent(out) :: state(:)
+    integer(c_int8_t) :: all_bytes(6 * size(values))
+    integer(c_int64_t) :: word, byte
+    integer :: n, w, k
+    do w = 1, size(values)
+      word = 0
+      if (values(w) >= 0 .and. values(w) < 2.0_dp**48) word = int(values(w), c_int64_t)
+      do k = 1, 6
+        byte = iand(word, 255_c_int64_t)
+        if (byte > 127) byte = byte - 256
+        all_bytes(6 * (w - 1) + k) = int(byte, c_int8_t)
+        word = word / 256
+      end do
+    end do
+    n = size(all_bytes)
+    if (n >= CD_MD_HEADER_BYTES) &
+        n = int(max(0_c_int64_t, min(int(n, c_int64_t), &
+                CD_MD_HEADER_BYTES + transfer(all_bytes(113:120), 1_c_int64_t))))
+    allocate(state(n))
+    state = all_bytes(1:n)
+  end subroutine
 
   ! ---- internals ------------------------------------------------------------------------------
 

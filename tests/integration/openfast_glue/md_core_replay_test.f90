@@ -32,6 +32,7 @@ program md_core_replay_test
   call test_held_loads_between_commits()
   call test_jacobian()
   call test_refusals()
+  call test_state_as_values()
 
   if (failures > 0) then
     write (*, '(i0, a)') failures, " check(s) failed"
@@ -555,6 +556,31 @@ contains
     call cd_md_calc_output(core, 0.0_dp, inputs(1), x, force, moment, err_stat, err_msg)
     call check(err_stat == CD_MD_FATAL .and. index(err_msg, "not a CableDyn adapter state") > 0, &
                "a corrupted state header is refused: " // err_msg)
+    call cd_md_end(core)
+  end subroutine
+
+  ! ---- the state as reals (OpenFAST's x%states): every byte value, a real state, round trips --
+  subroutine test_state_as_values()
+    type(cd_md_core) :: core
+    integer(c_int8_t), allocatable :: x(:), back(:)
+    real(dp), allocatable :: values(:)
+    integer :: err_stat, k
+    character(len=:), allocatable :: err_msg
+    type(cd_md_motion) :: inputs(1)
+    call cd_md_init(core, trim(deck), host_settings(0.1_dp, 1.0_dp), x, err_stat, err_msg)
+    inputs(1) = platform_motion(0.1_dp)
+    call cd_md_update_states(core, 0.0_dp, 0, inputs, [0.1_dp], x, err_stat, err_msg)
+    ! Every byte value somewhere in the record (past the header).
+    do k = 0, 255
+      if (CD_MD_HEADER_BYTES + 1 + k <= size(x)) x(CD_MD_HEADER_BYTES + 1 + k) = int(k - 128, c_int8_t)
+    end do
+    call cd_md_state_to_values(x, values)
+    call check(size(values) == (size(x) + 5) / 6, "state as values: six bytes to a value")
+    call check(all(values >= 0 .and. values < 2.0_dp**48 .and. values == aint(values)), &
+               "state as values: exact integers below 2^48 (never a NaN pattern)")
+    call cd_md_values_to_state(values, back)
+    call check(size(back) == size(x), "state as values: the header restores the length")
+    if (size(back) == size(x)) call check(all(back == x), "state as values: bit-exact round trip")
     call cd_md_end(core)
   end subroutine
 

@@ -102,7 +102,9 @@ TEST(HermiteEndConnection, RigidEndReducesTheTangentToOneCoordinateAlongItsRay) 
   const Eigen::MatrixXd dense = T.transpose() * block * T;
   for (int i = 0; i < map.free_count(); ++i)
     for (int j = 0; j < map.free_count(); ++j)
-      if (std::abs(i - j) <= 11) EXPECT_NEAR(tangent.get(i, j), dense(i, j), 1e-13) << i << "," << j;
+      if (std::abs(i - j) <= 11) {
+        EXPECT_NEAR(tangent.get(i, j), dense(i, j), 1e-13) << i << "," << j;
+      }
   // gather/add_scaled are T^T and T; project puts m on the ray at its magnitude.
   Eigen::VectorXd full = Eigen::VectorXd::Random(18), reduced(map.free_count());
   map.gather(full, reduced);

@@ -7,7 +7,14 @@ add_library(cabledyn SHARED
   capi_init.cpp
   capi_step.cpp
   capi_queries.cpp
-  capi_checkpoint.cpp)
+  capi_checkpoint.cpp
+  # The MoorDyn v2 face (include/cabledyn/moordyn/).
+  moordyn_system.cpp
+  moordyn_lifecycle.cpp
+  moordyn_objects.cpp
+  moordyn_state.cpp
+  moordyn_waves.cpp
+  moordyn_v1.cpp)
 add_library(CableDyn::cabledyn ALIAS cabledyn)
 target_include_directories(cabledyn PUBLIC
   "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>"

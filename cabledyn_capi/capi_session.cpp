@@ -28,11 +28,14 @@ std::unique_ptr<Session> make_session(std::unique_ptr<model::Model> model) {
   auto session = std::make_unique<Session>();
   const auto& points = model->points();
   const auto& spec = model->spec();
+  // Free/Connect points are the model's own DOFs (the junction scheme), never the host's.
   std::vector<bool> attached(points.size(), false);
   for (const model::LineSpec& line : spec.lines) {
     attached[model->point_index(line.end_a_point)] = true;
     attached[model->point_index(line.end_b_point)] = true;
   }
+  for (std::size_t k = 0; k < points.size(); ++k)
+    if (spec.points[k].kind == model::PointKind::kFree) attached[k] = false;
   session->block_of_point.assign(points.size(), -1);
   for (std::size_t k = 0; k < points.size(); ++k)
     if (attached[k]) {
@@ -79,7 +82,8 @@ void coupled_loads(Session& session, double* loads) {
     const int blocks[2] = {session.block_of_point[model.point_index(line.end_a_point)],
                            session.block_of_point[model.point_index(line.end_b_point)]};
     for (int end = 0; end < 2; ++end)
-      for (int c = 0; c < 3; ++c) loads[3 * blocks[end] + c] += reaction[3 * end + c];
+      if (blocks[end] >= 0)  // a free point's end load stays in the model
+        for (int c = 0; c < 3; ++c) loads[3 * blocks[end] + c] += reaction[3 * end + c];
   }
   require_finite_output(loads, n, "coupled loads", "coupled_loads");
 }

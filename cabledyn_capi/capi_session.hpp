@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cabledyn_core/deck/deck.hpp"
 #include "cabledyn_core/env/host_fluid.hpp"
 #include "cabledyn_core/model/model.hpp"
 
@@ -28,6 +29,11 @@ struct Session {
   int coupled_dof_count() const noexcept { return 3 * static_cast<int>(coupled_points.size()); }
   int point_count() const noexcept { return static_cast<int>(model->points().size()); }
 };
+
+/// Throws InputError naming the deck line for deck content no host-coupled face runs (the
+/// host owns the motion and the sea clock; line failure, control, turbines, bodies, vessels).
+/// Defined in capi_init.cpp; the MoorDyn face applies the same rules.
+void refuse_host_owned_features(const deck::Deck& deck);
 
 /// A session over a model whose statics and initial accelerations are solved: host motion
 /// activated at the points' positions, soft non-convergence committed, layout built.

@@ -148,6 +148,12 @@ void CableDyn_CalcOutputDerivatives(void* handle, const double* q_coupled, const
       for (double* block : blocks) std::fill(block, block + nn, 0.0);
     };
     clear();
+    // Per-line condensation holds each line's ends: exact only when no end is a free point.
+    for (const auto& point : session.model->spec().points)
+      if (point.kind == cabledyn::model::PointKind::kFree)
+        throw InputError(function, "point " + std::to_string(point.id),
+                         "is a Free/Connect point: the analytic load Jacobians do not condense the junction "
+                         "scheme yet, so they are not offered for models with free points");
     try {
       // The operating point becomes the model state (documented: not restored afterwards).
       cabledyn::capi::apply_coupled_motion(session, q_coupled, v_coupled, a_coupled);

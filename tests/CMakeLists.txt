@@ -6,8 +6,9 @@ include(GoogleTest)
 
 function(cabledyn_gtest_tier name label)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${ARGN})
-  # The C ABI tests link the shared library: they are a program of their own (unit/capi).
-  list(FILTER sources EXCLUDE REGEX "/unit/capi/")
+  # The C ABI tests link the shared library: they are programs of their own (unit/capi, and
+  # the MoorDyn face's unit/moordyn_face).
+  list(FILTER sources EXCLUDE REGEX "/unit/(capi|moordyn_face)/")
   if(NOT sources)
     return()
   endif()
@@ -35,6 +36,7 @@ cabledyn_gtest_tier(cabledyn_allocation_tests unit
   "${CMAKE_CURRENT_SOURCE_DIR}/allocation/*_test.cpp")
 
 add_subdirectory(unit/capi)
+add_subdirectory(unit/moordyn_face)
 add_subdirectory(integration)
 # The parser fuzzer and the sanitized deck tests (tests/fuzz); off in the normal build.
 option(CABLEDYN_BUILD_FUZZERS "Build the deck parser fuzzer and the sanitized deck tests" OFF)

@@ -260,6 +260,30 @@ const env::FluidField* Model::dynamic_fluid() const noexcept {
   return spec_.sea ? spec_.sea.get() : (spec_.current ? &*spec_.current : nullptr);
 }
 
+Model::JunctionMemory Model::junction_memory() const {
+  JunctionMemory memory;
+  for (const FreePoint& p : free_points_) memory.free_points.push_back(p.committed);
+  memory.steps_since_refresh = steps_since_refresh_;
+  memory.last_iterations = last_junction_iterations_;
+  memory.steps = junction_stats_.steps;
+  for (const int l : system_lines_) {
+    memory.end_stiffness.push_back(lines_[l]->end_stiffness);
+    memory.end_stiffness_dt.push_back(lines_[l]->end_stiffness_dt);
+  }
+  return memory;
+}
+
+void Model::set_junction_memory(const JunctionMemory& memory) {
+  for (std::size_t k = 0; k < free_points_.size(); ++k) free_points_[k].committed = memory.free_points.at(k);
+  steps_since_refresh_ = memory.steps_since_refresh;
+  last_junction_iterations_ = memory.last_iterations;
+  junction_stats_.steps = memory.steps;
+  for (std::size_t j = 0; j < system_lines_.size(); ++j) {
+    lines_[system_lines_[j]]->end_stiffness = memory.end_stiffness.at(j);
+    lines_[system_lines_[j]]->end_stiffness_dt = memory.end_stiffness_dt.at(j);
+  }
+}
+
 dynamics::RecoveryStats Model::recovery_stats() const {
   dynamics::RecoveryStats total;
   for (const auto& runtime : lines_) {

@@ -145,6 +145,19 @@ class Model {
   void set_time(double t) noexcept { time_ = t; }
   /// Re-evaluates lines() and points() from the committed state.
   void refresh() { refresh_results(); }
+  /// The junction scheme's committed state (model/model_checkpoint): each free point's motion
+  /// (free points in POINTS order) and the memory a step reads, the refresh counters and each
+  /// system line's cached condensed end stiffness with the dt it was formed at.
+  struct JunctionMemory {
+    std::vector<dynamics::EndMotion> free_points;
+    int steps_since_refresh{0}, last_iterations{0};
+    long steps{0};
+    std::vector<Eigen::Matrix<double, 6, 6>> end_stiffness;
+    std::vector<double> end_stiffness_dt;
+  };
+  JunctionMemory junction_memory() const;
+  /// Sets it back (sizes checked by the caller against junction_memory()).
+  void set_junction_memory(const JunctionMemory& memory);
 
  private:
   struct LineRuntime;

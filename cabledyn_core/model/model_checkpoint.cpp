@@ -15,6 +15,7 @@ constexpr std::uint8_t kMagic[4] = {'C', 'D', 'C', 'K'};
 constexpr std::size_t kHeaderSize = 40;
 constexpr std::size_t kChecksumSize = 8;
 constexpr int kValuesPerPoint = 9;
+constexpr int kStiffnessValues = 37;  // a 6 x 6 matrix and its dt
 const char* const kObject = "checkpoint";
 
 void put_u32(std::uint32_t value, std::vector<std::uint8_t>& out) {
@@ -82,6 +83,10 @@ std::uint64_t model_fingerprint(const Model& model) {
     f.add(point.id);
     f.add(static_cast<int>(point.kind));
     for (int k = 0; k < 3; ++k) f.add(point.position[k]);
+    if (point.kind == PointKind::kFree)
+      for (double value : {point.params.mass, point.params.volume, point.params.drag_area,
+                           point.params.added_mass_coefficient})
+        f.add(value);
   }
   f.add(static_cast<int>(spec.lines.size()));
   for (const LineSpec& line : spec.lines) {
@@ -114,8 +119,16 @@ std::uint64_t model_fingerprint(const Model& model) {
   return f.value();
 }
 
+namespace {
+// The junction part: counts, free-point motions, counters, cached stiffnesses.
+std::size_t junction_size(const Model::JunctionMemory& memory) {
+  return 8 + memory.free_points.size() * kValuesPerPoint * 8 + 16 + memory.end_stiffness.size() * kStiffnessValues * 8;
+}
+}  // namespace
+
 std::size_t checkpoint_size(const Model& model) {
-  std::size_t size = kHeaderSize + model.points().size() * kValuesPerPoint * 8 + kChecksumSize;
+  std::size_t size = kHeaderSize + model.points().size() * kValuesPerPoint * 8 + kChecksumSize +
+                     junction_size(model.junction_memory());
   for (const LineResult& line : model.lines())
     size += dynamics::line_state_record_size(dynamics::line_state_shape(*line.line));
   return size;
@@ -137,6 +150,19 @@ std::vector<std::uint8_t> save_state(const Model& model) {
       for (int c = 0; c < 3; ++c) put_f64((*v)[c], out);
   }
   for (const LineResult& line : model.lines()) dynamics::write_line_state(*line.state, out);
+  const Model::JunctionMemory memory = model.junction_memory();
+  put_u32(static_cast<std::uint32_t>(memory.free_points.size()), out);
+  put_u32(static_cast<std::uint32_t>(memory.end_stiffness.size()), out);
+  for (const dynamics::EndMotion& motion : memory.free_points)
+    for (const Eigen::Vector3d* v : {&motion.position, &motion.velocity, &motion.acceleration})
+      for (int c = 0; c < 3; ++c) put_f64((*v)[c], out);
+  put_u32(static_cast<std::uint32_t>(memory.steps_since_refresh), out);
+  put_u32(static_cast<std::uint32_t>(memory.last_iterations), out);
+  put_u64(static_cast<std::uint64_t>(memory.steps), out);
+  for (std::size_t j = 0; j < memory.end_stiffness.size(); ++j) {
+    for (int k = 0; k < 36; ++k) put_f64(memory.end_stiffness[j].data()[k], out);
+    put_f64(memory.end_stiffness_dt[j], out);
+  }
   put_u64(fnv1a64(out), out);
   return out;
 }
@@ -184,7 +210,32 @@ void restore_state(Model& model, std::span<const std::uint8_t> record) {
     const auto shape = dynamics::line_state_shape(*model.lines()[k].line);
     offset += dynamics::read_line_state(record.subspan(offset, body - offset), shape, states[k]);
   }
-  if (offset != body) throw InputError(kObject, "size", "has trailing bytes after the last line record");
+  Model::JunctionMemory memory = model.junction_memory();
+  if (body - offset < 8) throw InputError(kObject, "size", "ends before the junction record");
+  const std::uint32_t free_count = get_u32(record.data() + offset), system_count = get_u32(record.data() + offset + 4);
+  offset += 8;
+  if (free_count != memory.free_points.size())
+    throw InputError(kObject, "free point count", mismatch(memory.free_points.size(), free_count));
+  if (system_count != memory.end_stiffness.size())
+    throw InputError(kObject, "system line count", mismatch(memory.end_stiffness.size(), system_count));
+  if (body - offset != junction_size(memory) - 8)
+    throw InputError(kObject, "size", "of the junction record does not match this model's");
+  for (dynamics::EndMotion& motion : memory.free_points) {
+    for (Eigen::Vector3d* v : {&motion.position, &motion.velocity, &motion.acceleration})
+      for (int c = 0; c < 3; ++c, offset += 8) (*v)[c] = get_f64(record.data() + offset);
+    if (!motion.position.allFinite() || !motion.velocity.allFinite() || !motion.acceleration.allFinite())
+      throw InputError(kObject, "free point motion", "is not finite");
+  }
+  memory.steps_since_refresh = static_cast<int>(get_u32(record.data() + offset));
+  memory.last_iterations = static_cast<int>(get_u32(record.data() + offset + 4));
+  memory.steps = static_cast<long>(get_u64(record.data() + offset + 8));
+  offset += 16;
+  for (std::size_t j = 0; j < memory.end_stiffness.size(); ++j) {
+    for (int k = 0; k < 36; ++k, offset += 8) memory.end_stiffness[j].data()[k] = get_f64(record.data() + offset);
+    memory.end_stiffness_dt[j] = get_f64(record.data() + offset);
+    offset += 8;
+  }
+  if (offset != body) throw InputError(kObject, "size", "has trailing bytes after the junction record");
   const double time = get_f64(record.data() + 24);
   require_finite(time, kObject, "model time");
   for (std::size_t k = 0; k < motions.size(); ++k)
@@ -195,6 +246,7 @@ void restore_state(Model& model, std::span<const std::uint8_t> record) {
   if (model.host_motion().active())
     for (std::size_t k = 0; k < motions.size(); ++k) model.host_motion().set_current(k, motions[k]);
   for (std::uint32_t k = 0; k < lines; ++k) dynamics::assign_state(states[k], model.committed_state(static_cast<int>(k)));
+  model.set_junction_memory(memory);
   model.refresh();
 }
 

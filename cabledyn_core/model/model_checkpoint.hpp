@@ -2,12 +2,13 @@
 // ABI's CableDyn_Checkpoint / CableDyn_Restore exchange (docs/capi.md "Checkpoint and restore").
 // Restoring a record and continuing is bit-identical to not stopping, because the record holds
 // every value a step reads that is not fixed at construction (shared/DESIGN.md "State, commit,
-// checkpoint"): the model time, the committed motion of every point and each line's
-// TensionLineState (dynamics/line_state_io, friction anchors included).
+// checkpoint"): the model time, the committed motion of every point, each line's
+// TensionLineState (dynamics/line_state_io, friction anchors included) and the junction
+// scheme's state of the Free/Connect points (Model::JunctionMemory).
 //
-// Record layout (format version 1), every field little-endian whatever the host:
+// Record layout (format version 2), every field little-endian whatever the host:
 //   bytes 0-3     magic "CDCK"
-//   bytes 4-7     format version, uint32 (1)
+//   bytes 4-7     format version, uint32 (2)
 //   bytes 8-15    total record size in bytes, uint64 (checksum included)
 //   bytes 16-23   model fingerprint, uint64 (model_fingerprint)
 //   bytes 24-31   model time, binary64 (s)
@@ -15,6 +16,12 @@
 //   bytes 36-39   number of lines L, uint32
 //   then          P x 9 binary64: committed position, velocity, acceleration of each point
 //   then          L line state records ("CDLS", dynamics/line_state_io.hpp), in line order
+//   then          number of free points F, uint32; number of system lines S, uint32
+//   then          F x 9 binary64: each free point's committed position, velocity, acceleration
+//   then          steps since the last end-stiffness refresh, int32; the last junction
+//                 iteration count, int32; junction steps taken, int64
+//   then          S x 37 binary64: each system line's cached end stiffness (6 x 6, column-
+//                 major) and the dt it was formed at
 //   last 8 bytes  FNV-1a 64 checksum of every byte before it, uint64
 #pragma once
 
@@ -27,14 +34,14 @@
 
 namespace cabledyn::model {
 
-inline constexpr std::uint32_t kCheckpointFormatVersion = 1;
+inline constexpr std::uint32_t kCheckpointFormatVersion = 2;
 
 /// FNV-1a 64 of bytes, continuing from hash (the offset basis by default).
 std::uint64_t fnv1a64(std::span<const std::uint8_t> bytes,
                       std::uint64_t hash = 0xcbf29ce484222325ull) noexcept;
 
 /// A hash of everything a state must match to be restored into this model: the points (ids,
-/// kinds, positions), the lines (ids, ends, sections and their types), the environment
+/// kinds, positions, free-point properties), the lines (ids, ends, sections and their types), the environment
 /// scalars, rhoInf and the Newton settings. Two models of one deck have the same fingerprint.
 std::uint64_t model_fingerprint(const Model& model);
 

@@ -1,4 +1,5 @@
-# Fails unless every dynamic symbol libcabledyn defines is a C ABI function (CableDyn_*).
+# Fails unless every dynamic symbol libcabledyn defines is a function of a public header: the
+# core ABI (CableDyn_*) or the MoorDyn face (include/cabledyn/moordyn/).
 find_program(NM nm REQUIRED)
 execute_process(COMMAND ${NM} -D --defined-only "${LIBRARY}"
   OUTPUT_VARIABLE symbols RESULT_VARIABLE rc)
@@ -13,7 +14,10 @@ foreach(line IN LISTS lines)
     if(name MATCHES "^CABLEDYN_1$")
       continue()  # the version-script node itself
     endif()
-    if(NOT name MATCHES "^CableDyn_[A-Za-z0-9_]+(@@CABLEDYN_1)?$")
+    # The core ABI, then the MoorDyn face (MoorDyn2.h and object headers, v1 MoorDyn.h).
+    string(REGEX REPLACE "@@CABLEDYN_1$" "" bare "${name}")
+    if(NOT bare MATCHES "^(CableDyn|MoorDyn)_[A-Za-z0-9_]+$" AND NOT bare MATCHES
+       "^(MoorDynInit|MoorDynStep|MoorDynClose|externalWaveKinInit|getWaveKinCoordinates|setWaveKin|GetFairTen|GetFASTtens|GetPointPos|GetPointForce|GetNodePos|AllOutput|SetDisableConsole|WaveNumber)$")
       message(FATAL_ERROR "libcabledyn exports a non-ABI symbol: ${name}")
     endif()
     math(EXPR exported "${exported} + 1")

@@ -44,7 +44,7 @@ int DECLDIR MoorDyn_SetLinePressInt(MoorDynLine l, const double* p);
 int DECLDIR MoorDyn_GetLineNodePos(MoorDynLine l, unsigned int i, double pos[3]);
 /** Velocity (m/s) of node i. */
 int DECLDIR MoorDyn_GetLineNodeVel(MoorDynLine l, unsigned int i, double vel[3]);
-/** Net force (N) on node i: its lumped mass times its acceleration. */
+/** Not kept by CableDyn's implicit step (no per-node net force): MOORDYN_NON_IMPLEMENTED. */
 int DECLDIR MoorDyn_GetLineNodeForce(MoorDynLine l, unsigned int i, double f[3]);
 /** Tension vector (N) at node i, pointing from node i toward AttachB: the adjacent
  *  segment's at an end, the mean of the two adjacent segments inside. */

@@ -52,8 +52,9 @@ int DECLDIR MoorDyn_Log(MoorDyn system, int level, const char* msg);
  * xd is the initial velocity of the dynamics, not a drift applied while the statics relax.
  */
 int DECLDIR MoorDyn_Init(MoorDyn system, const double* x, const double* xd);
-/** As MoorDyn_Init: CableDyn's initial condition is its static solve, not a time-domain
- *  relaxation, so there is nothing to skip. */
+/** As MoorDyn_Init without the initial-condition solve of the free points: Free/Connect
+ *  points start at their deck positions, at rest (each line is still solved statically with
+ *  its ends held there). */
 int DECLDIR MoorDyn_Init_NoIC(MoorDyn system, const double* x, const double* xd);
 
 /**
@@ -110,8 +111,9 @@ int DECLDIR MoorDyn_GetNumberLines(MoorDyn system, unsigned int* n);
 MoorDynLine DECLDIR MoorDyn_GetLine(MoorDyn system, unsigned int l);
 
 /** Horizontal and vertical tensions at AttachB ("fairlead") and AttachA ("anchor") of the
- *  first *numLines lines, as MoorDyn's FAST v7 interface: the end node's net force, its
- *  vertical part less the node's lumped weight. */
+ *  first *numLines lines (FAST v7's interface), from the force of the line on each end point:
+ *  the horizontal magnitude, and the vertical part positive when the line pulls AttachB down
+ *  and AttachA up. MoorDyn subtracts the end node's lumped weight; CableDyn does not. */
 int DECLDIR MoorDyn_GetFASTtens(MoorDyn system, const int* numLines, float FairHTen[],
                                 float FairVTen[], float AnchHTen[], float AnchVTen[]);
 

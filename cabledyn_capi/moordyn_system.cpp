@@ -1,0 +1,188 @@
+#include "moordyn_system.hpp"
+
+#include <iostream>
+#include <mutex>
+#include <new>
+#include <unordered_map>
+
+#include "cabledyn_core/base/errors.hpp"
+#include "cabledyn_core/deck/parser.hpp"
+#include "cabledyn_core/io/channels.hpp"
+#include "cabledyn_core/model/deck_to_spec.hpp"
+#include "cabledyn_core/model/model_outputs.hpp"
+
+namespace cabledyn::moordyn_face {
+namespace {
+
+struct Registry {
+  std::mutex mutex;
+  std::unordered_map<const void*, System*> systems;
+  std::unordered_map<const void*, ObjectHandle*> objects;
+};
+
+Registry& registry() {
+  static Registry instance;
+  return instance;
+}
+
+// A Coupled or Vessel point is one of MoorDyn's coupled points; Fixed and Free are not.
+bool is_coupled(model::PointKind kind) {
+  return kind == model::PointKind::kCoupled || kind == model::PointKind::kVessel;
+}
+
+}  // namespace
+
+void Logger::write(int level, const std::string& text) noexcept {
+  try {
+    if (level >= verbosity) std::cerr << text << '\n';
+    if (file.is_open() && level >= log_level) file << text << '\n' << std::flush;
+  } catch (...) {
+    // A failing stream must not fail the call that logs.
+  }
+}
+
+std::unique_ptr<model::Model> build_model(System& system) {
+  model::ModelSpec spec = system.spec;
+  if (system.external) spec.sea = system.external;  // the lines' dynamics read the host's samples
+  if (system.no_ic) spec.points_at_deck_position = true;
+  return std::make_unique<model::Model>(std::move(spec), &system.messages);
+}
+
+std::unique_ptr<System> create_system(const std::string& path) {
+  auto system = std::make_unique<System>();
+  system->deck_path = path;
+  System* raw = system.get();
+  system->messages.set_listener([raw](const Message& message) {
+    const int level = message.severity == Severity::kError     ? MOORDYN_ERR_LEVEL
+                      : message.severity == Severity::kWarning ? MOORDYN_WRN_LEVEL
+                                                               : MOORDYN_DBG_LEVEL;
+    raw->logger.write(level, message.text);
+  });
+  // A host drives the system: the coupled-use rules (no dtM/TMax needed, host-owned motion).
+  deck::ParseSettings settings;
+  settings.use = deck::DeckUse::kCoupled;
+  const deck::Deck deck = deck::read_deck(path, settings);
+  capi::refuse_host_owned_features(deck);
+  system->spec = model::deck_to_spec(deck);
+  if (system->spec.clock.dt) system->dt_max = *system->spec.clock.dt;
+  system->pending = build_model(*system);
+  std::vector<io::ChannelToken> tokens;
+  for (const auto& channel : deck.outputs) tokens.push_back({channel.name, channel.line});
+  model::require_evaluable(io::parse_channels(tokens, model::output_catalog(*system->pending)));
+
+  for (const model::LineSpec& line : system->spec.lines) {
+    bool swapped = false;
+    for (const deck::Line& row : deck.lines)
+      if (row.id == line.id) swapped = row.swapped;
+    system->line_swapped.push_back(swapped);
+  }
+  const auto& points = system->spec.points;
+  for (std::size_t k = 0; k < points.size(); ++k)
+    if (is_coupled(points[k].kind)) system->coupled_points.push_back(static_cast<int>(k));
+  for (std::size_t l = 0; l < system->spec.lines.size(); ++l)
+    system->lines.push_back({ObjectHandle::Kind::kLine, raw, static_cast<int>(l)});
+  for (std::size_t k = 0; k < points.size(); ++k)
+    system->points.push_back({ObjectHandle::Kind::kPoint, raw, static_cast<int>(k)});
+  system->waves.system = raw;
+  system->seafloor.system = raw;
+  return system;
+}
+
+void register_system(System* system) {
+  std::lock_guard lock(registry().mutex);
+  registry().systems[system] = system;
+  for (auto* list : {&system->lines, &system->points})
+    for (ObjectHandle& object : *list) registry().objects[&object] = &object;
+  registry().objects[&system->waves] = &system->waves;
+  registry().objects[&system->seafloor] = &system->seafloor;
+}
+
+System* unregister_system(void* raw) noexcept {
+  try {
+    std::lock_guard lock(registry().mutex);
+    auto found = registry().systems.find(raw);
+    if (found == registry().systems.end()) return nullptr;
+    System* system = found->second;
+    registry().systems.erase(found);
+    for (auto* list : {&system->lines, &system->points})
+      for (ObjectHandle& object : *list) registry().objects.erase(&object);
+    registry().objects.erase(&system->waves);
+    registry().objects.erase(&system->seafloor);
+    return system;
+  } catch (...) {
+    return nullptr;
+  }
+}
+
+System* find_system(const void* raw) noexcept {
+  if (raw == nullptr) return nullptr;
+  try {
+    std::lock_guard lock(registry().mutex);
+    auto found = registry().systems.find(raw);
+    return found == registry().systems.end() ? nullptr : found->second;
+  } catch (...) {
+    return nullptr;
+  }
+}
+
+ObjectHandle* find_object(const void* raw, ObjectHandle::Kind kind) noexcept {
+  if (raw == nullptr) return nullptr;
+  try {
+    std::lock_guard lock(registry().mutex);
+    auto found = registry().objects.find(raw);
+    if (found == registry().objects.end() || found->second->kind != kind) return nullptr;
+    return found->second;
+  } catch (...) {
+    return nullptr;
+  }
+}
+
+void log_error(System* system, const char* function, const std::string& text) noexcept {
+  try {
+    const std::string message = std::string(function) + ": " + text;
+    if (system)
+      system->logger.write(MOORDYN_ERR_LEVEL, message);
+    else
+      std::cerr << message << '\n';
+  } catch (...) {
+  }
+}
+
+int refuse(System* system, const char* function, const std::string& text, int code) noexcept {
+  log_error(system, function, text);
+  return code;
+}
+
+int code_from_current_exception(System* system, const char* function) noexcept {
+  try {
+    throw;
+  } catch (const Error& error) {
+    log_error(system, function, error.what());
+    switch (error.kind()) {
+      case ErrorKind::kInput: return MOORDYN_INVALID_VALUE;
+      case ErrorKind::kConvergence: return MOORDYN_NAN_ERROR;
+      case ErrorKind::kAdmissibility: return MOORDYN_INVALID_VALUE;
+    }
+    return MOORDYN_UNHANDLED_ERROR;
+  } catch (const std::bad_alloc&) {
+    log_error(system, function, "allocation failed");
+    return MOORDYN_MEM_ERROR;
+  } catch (const std::exception& error) {
+    log_error(system, function, std::string("internal error: ") + error.what());
+    return MOORDYN_UNHANDLED_ERROR;
+  } catch (...) {
+    log_error(system, function, "unknown internal error");
+    return MOORDYN_UNHANDLED_ERROR;
+  }
+}
+
+void require_initialized(const System& system, const char* function) {
+  if (!system.initialized())
+    throw InputError(function, "system", "is not initialised: call MoorDyn_Init first");
+}
+
+void require_pointer(const void* data, const char* function, const char* name) {
+  if (data == nullptr) throw InputError(function, name, "is NULL");
+}
+
+}  // namespace cabledyn::moordyn_face

@@ -41,6 +41,12 @@ void Logger::write(int level, const std::string& text) noexcept {
   }
 }
 
+const model::Model& System::model() const {
+  if (session) return *session->model;
+  if (!pending) throw InputError("MoorDyn system", "model", "is missing: a failed MoorDyn_Init could not rebuild it");
+  return *pending;
+}
+
 std::unique_ptr<model::Model> build_model(System& system) {
   model::ModelSpec spec = system.spec;
   if (system.external) spec.sea = system.external;  // the lines' dynamics read the host's samples

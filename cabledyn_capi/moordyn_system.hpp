@@ -7,6 +7,7 @@
 #include <fstream>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cabledyn/moordyn/MoorDyn2.h"
@@ -68,8 +69,10 @@ struct System {
   double cfl{0.5};
 
   bool initialized() const noexcept { return session != nullptr; }
-  model::Model& model() { return session ? *session->model : *pending; }
-  const model::Model& model() const { return session ? *session->model : *pending; }
+  /// The model (the session's after Init). Throws InputError if a failed re-initialisation
+  /// left the system without one.
+  model::Model& model() { return const_cast<model::Model&>(std::as_const(*this).model()); }
+  const model::Model& model() const;
   unsigned coupled_dof() const noexcept { return 3u * static_cast<unsigned>(coupled_points.size()); }
 };
 

@@ -212,6 +212,9 @@ int MoorDyn_ExternalWaveKinSet(MoorDyn system, const double* U, const double* Ud
       s.external->set_sample(i, sample);
     }
     s.external->hold(t);
+    // Samples set before the first step are part of the initial condition: the initial
+    // accelerations are re-solved in the fluid they describe.
+    if (s.initialized() && s.model().time() == 0.0) s.model().start_dynamics();
     return MOORDYN_SUCCESS;
   });
 }

@@ -90,7 +90,8 @@ static inline int DEPRECATED MoorDyn_GetWaveKinCoordinates(MoorDyn system, doubl
 	return MoorDyn_ExternalWaveKinGetCoordinates(system, r);
 }
 /** Fluid velocity U and acceleration Ud (3 n values each) at the sampling points, taken at
- *  time t and held until the next call. */
+ *  time t and held until the next call. Set after MoorDyn_Init and before the first step,
+ *  they are part of the initial condition (the initial accelerations are solved in them). */
 int DECLDIR MoorDyn_ExternalWaveKinSet(MoorDyn system, const double* U, const double* Ud, double t);
 /** Deprecated name of MoorDyn_ExternalWaveKinSet. */
 static inline int DEPRECATED MoorDyn_SetWaveKin(MoorDyn system, const double* U, const double* Ud,

@@ -21,7 +21,7 @@ inline const std::string kLinesDeck = kDecks + "/lines.txt";        // 3 lines, 
 /// MoorDyn's pendulum deck (a 1e5 kg Free point on a 100.5 m line from a Fixed pivot) with
 /// two changes, written to the test's temporary folder: the line's mass per metre raised from
 /// 7.85398 kg/m (neutrally buoyant, which the EI = 0 line refuses: it has no bending to hold
-/// its shape) to 11.78097 kg/m, and dtM 0.02 s / TMax 10 s added (the core ABI applies the
+/// its shape) to 11.78097 kg/m, and dtM 0.05 s / TMax 10 s added (the core ABI applies the
 /// standalone rule that free points need both).
 inline std::string heavy_line_pendulum_deck() {
   std::ifstream in(kDecks + "/pendulum.txt");
@@ -29,7 +29,7 @@ inline std::string heavy_line_pendulum_deck() {
   const std::size_t mass = text.find("7.85398");
   const std::size_t option = text.find("1       disableOutTime");
   if (mass == std::string::npos || option == std::string::npos) return {};
-  text.insert(option, "0.02          dtM           mooring step (s)\n10.0          TMax          duration (s)\n");
+  text.insert(option, "0.05          dtM           mooring step (s)\n10.0          TMax          duration (s)\n");
   text.replace(mass, 7, "11.78097");
   const std::string path = testing::TempDir() + "pendulum_heavy_line.txt";
   std::ofstream(path) << text;

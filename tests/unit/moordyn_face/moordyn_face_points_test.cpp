@@ -80,7 +80,7 @@ TEST(MoorDynFacePoints, PendulumFreePointSwingsWithThePendulumPeriod) {
   MoorDyn_GetPointPos(MoorDyn_GetPoint(system.get(), 2), start);
   EXPECT_DOUBLE_EQ(start[0], 10.0);  // released from its deck position
   EXPECT_DOUBLE_EQ(start[2], -100.0);
-  const std::vector<double> crossings = upward_crossings(system.get(), 65.0, 0.02);
+  const std::vector<double> crossings = upward_crossings(system.get(), 60.0, 0.05);
   ASSERT_GE(crossings.size(), 3u);
   const double period = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
   // The line and its point as a rigid compound pendulum about the pivot: the point mass M at
@@ -88,7 +88,7 @@ TEST(MoorDynFacePoints, PendulumFreePointSwingsWithThePendulumPeriod) {
   // line stretched under M g. T = 2 pi sqrt((M + m/3) L^2 / ((M g + w/2) L)) (1 + theta0^2/16),
   // the amplitude term to O(theta0^4). The line's flexibility is negligible at this
   // frequency (its first string mode is ~30 times higher), as is the time discretisation
-  // (omega dt ~ 0.006), so the period must agree to 1e-3.
+  // (omega dt ~ 0.016), so the period must agree to 1e-3.
   const double g = 9.80665, rho = 1000.0, area = M_PI * 0.1 * 0.1 / 4.0, mu = 11.78097, l0 = 100.5, mass = 1e5;
   const double length = l0 * (1.0 + mass * g / 1e9), theta0 = std::atan2(10.0, 100.0);
   const double m_line = mu * l0, w_line = (mu - rho * area) * g * l0;
@@ -101,7 +101,7 @@ TEST(MoorDynFacePoints, FreePointStateRestoresBitIdenticallyThroughTheFace) {
   SystemGuard system(kPendulumDeck);
   ASSERT_NE(system.get(), nullptr);
   ASSERT_EQ(MoorDyn_Init_NoIC(system.get(), nullptr, nullptr), MOORDYN_SUCCESS);
-  upward_crossings(system.get(), 1.0, 0.02);
+  upward_crossings(system.get(), 1.0, 0.05);
   std::size_t size = 0;
   MoorDyn_Serialize(system.get(), &size, nullptr);
   std::vector<uint64_t> data(size / 8);
@@ -110,7 +110,7 @@ TEST(MoorDynFacePoints, FreePointStateRestoresBitIdenticallyThroughTheFace) {
     std::vector<double> positions;
     double t = 0.0;
     for (int k = 0; k < 30; ++k) {
-      double step = 0.02, pos[3];
+      double step = 0.05, pos[3];
       EXPECT_EQ(MoorDyn_Step(system.get(), nullptr, nullptr, nullptr, &t, &step), MOORDYN_SUCCESS);
       MoorDyn_GetPointPos(MoorDyn_GetPoint(system.get(), 2), pos);
       positions.insert(positions.end(), pos, pos + 3);
@@ -136,7 +136,7 @@ TEST(MoorDynFacePoints, CoreAbiRunsFreePointsAndRestoresThemBitIdentically) {
   CableDyn_GetCoupledMotion(handle, q.data(), v.data(), a.data(), 3, &status);
   bool converged = false, stalled = false;
   int iterations = 0;
-  for (int k = 0; k < 5; ++k) CableDyn_Step(handle, 0.02, q.data(), v.data(), a.data(), 3, &converged, &stalled, &iterations, &status);
+  for (int k = 0; k < 5; ++k) CableDyn_Step(handle, 0.05, q.data(), v.data(), a.data(), 3, &converged, &stalled, &iterations, &status);
   int64_t bytes = 0;
   CableDyn_CheckpointSize(handle, &bytes, &status);
   std::vector<unsigned char> record(static_cast<std::size_t>(bytes));
@@ -145,7 +145,7 @@ TEST(MoorDynFacePoints, CoreAbiRunsFreePointsAndRestoresThemBitIdentically) {
   const auto trace = [&] {
     std::vector<double> out;
     for (int k = 0; k < 20; ++k) {
-      CableDyn_Step(handle, 0.02, q.data(), v.data(), a.data(), 3, &converged, &stalled, &iterations, &status);
+      CableDyn_Step(handle, 0.05, q.data(), v.data(), a.data(), 3, &converged, &stalled, &iterations, &status);
       EXPECT_EQ(status, CD_C_OK);
       double pos[3], vel[3], force[3];
       CableDyn_GetPointState(handle, 1, pos, vel, force, &status);

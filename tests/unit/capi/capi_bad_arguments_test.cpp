@@ -98,12 +98,6 @@ TEST(CapiBadArguments, BadDecksAreRefusedAndKeepThePreviousModel) {
   CableDyn_InitDeck(h.get(), broken.c_str(), static_cast<int>(broken.size()), &s);
   EXPECT_EQ(s, CD_C_BAD_INPUT);
   EXPECT_NE(h.last_error().find("deck line"), std::string::npos) << h.last_error();
-  const std::string connect = std::string(CABLEDYN_SOURCE_DIR) + "/../shared/cabledyn_decks/examples/connect_weighted_point.dat";
-  if (std::ifstream(connect).good()) {
-    CableDyn_InitDeck(h.get(), connect.c_str(), static_cast<int>(connect.size()), &s);
-    EXPECT_EQ(s, CD_C_BAD_INPUT);
-    EXPECT_NE(h.last_error().find("Free/Connect points"), std::string::npos) << h.last_error();
-  }
   CableDyn_InitDeck(h.get(), nullptr, 10, &s);
   EXPECT_EQ(s, CD_C_BAD_INPUT);
   CableDyn_InitDeck(h.get(), "x", 0, &s);

@@ -7,7 +7,10 @@ add_library(cabledyn SHARED
   capi_init.cpp
   capi_step.cpp
   capi_queries.cpp
-  capi_checkpoint.cpp)
+  capi_checkpoint.cpp
+  md_c_platform.cpp
+  md_c_binding.cpp
+  md_c_entry.cpp)
 add_library(CableDyn::cabledyn ALIAS cabledyn)
 target_include_directories(cabledyn PUBLIC
   "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>"

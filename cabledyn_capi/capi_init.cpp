@@ -30,9 +30,11 @@ std::string path_argument(const char* text, int length, const char* function) {
   return std::string(view);
 }
 
+}  // namespace
+
 // Deck content the C ABI cannot run (docs/capi.md "CableDyn_InitDeck"): the host owns the
 // motion and the waves.
-void refuse_host_owned_features(const cabledyn::deck::Deck& deck) {
+void cabledyn::capi::refuse_host_owned_features(const cabledyn::deck::Deck& deck) {
   const auto& options = deck.options;
   if (options.motion_file.value)
     throw InputError("deck line " + std::to_string(options.motion_file.line), "motionFile",
@@ -71,13 +73,15 @@ void refuse_host_owned_features(const cabledyn::deck::Deck& deck) {
                      "is not supported through the C ABI: the library keeps no clock to evaluate them");
 }
 
+namespace {
+
 int init_deck(Handle& handle, const char* deck_path, int deck_path_len) {
   const char* const function = "CableDyn_InitDeck";
   const std::string path = path_argument(deck_path, deck_path_len, function);
   cabledyn::deck::ParseSettings settings;
   settings.use = cabledyn::deck::DeckUse::kStandalone;
   const cabledyn::deck::Deck deck = cabledyn::deck::read_deck(path, settings);
-  refuse_host_owned_features(deck);
+  cabledyn::capi::refuse_host_owned_features(deck);
   auto model = std::make_unique<cabledyn::model::Model>(cabledyn::model::deck_to_spec(deck), &handle.messages);
   // OUTPUTS are parsed and checked (a host may evaluate them with CableDyn_EvalChannel); no
   // file is written.

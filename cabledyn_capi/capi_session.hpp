@@ -10,6 +10,10 @@
 #include "cabledyn_core/env/host_fluid.hpp"
 #include "cabledyn_core/model/model.hpp"
 
+namespace cabledyn::deck {
+struct Deck;
+}
+
 namespace cabledyn::capi {
 
 struct Session {
@@ -42,5 +46,10 @@ void apply_coupled_motion(Session& session, const double* q, const double* v, co
 /// over the lines attached to each point. Throws ConvergenceError naming the DOF if one is
 /// not finite.
 void coupled_loads(Session& session, double* loads);
+
+/// Refuses (InputError naming the deck line) what a host-driven model cannot run: a motionFile,
+/// waves and wave trains, FAILURE/CONTROL/TURBINES, Turbine, Free and Connect points, BODIES,
+/// vesselMotion/vesselRAO (docs/capi.md "CableDyn_InitDeck"; defined in capi_init.cpp).
+void refuse_host_owned_features(const deck::Deck& deck);
 
 }  // namespace cabledyn::capi

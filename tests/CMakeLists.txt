@@ -35,6 +35,7 @@ cabledyn_gtest_tier(cabledyn_allocation_tests unit
   "${CMAKE_CURRENT_SOURCE_DIR}/allocation/*_test.cpp")
 
 add_subdirectory(unit/capi)
+add_subdirectory(unit/md_c_face)
 add_subdirectory(integration)
 # The parser fuzzer and the sanitized deck tests (tests/fuzz); off in the normal build.
 option(CABLEDYN_BUILD_FUZZERS "Build the deck parser fuzzer and the sanitized deck tests" OFF)

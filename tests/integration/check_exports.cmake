@@ -1,4 +1,5 @@
-# Fails unless every dynamic symbol libcabledyn defines is a C ABI function (CableDyn_*).
+# Fails unless every dynamic symbol libcabledyn defines is a C ABI function (CableDyn_*) or one
+# of the OpenFAST MoorDyn C-binding face (MD_C_*, include/cabledyn/moordyn/MoorDyn_C.h).
 find_program(NM nm REQUIRED)
 execute_process(COMMAND ${NM} -D --defined-only "${LIBRARY}"
   OUTPUT_VARIABLE symbols RESULT_VARIABLE rc)
@@ -13,7 +14,7 @@ foreach(line IN LISTS lines)
     if(name MATCHES "^CABLEDYN_1$")
       continue()  # the version-script node itself
     endif()
-    if(NOT name MATCHES "^CableDyn_[A-Za-z0-9_]+(@@CABLEDYN_1)?$")
+    if(NOT name MATCHES "^(CableDyn_[A-Za-z0-9_]+|MD_C_(Init|UpdateStates|CalcOutput|End))(@@CABLEDYN_1)?$")
       message(FATAL_ERROR "libcabledyn exports a non-ABI symbol: ${name}")
     endif()
     math(EXPR exported "${exported} + 1")

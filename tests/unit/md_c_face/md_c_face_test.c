@@ -256,6 +256,13 @@ static void md_run(const char *deck, int interp_order, bool rotate, int steps, i
       MD_C_UpdateStates(&t, &t_next, in.position, in.velocity, in.acceleration, &s.status, s.message);
       ok(&s, "MD_C_UpdateStates");
     }
+    if (corrections > 0) {
+      /* outputs at another motion leave the state untouched */
+      float forces[6], outputs[N_CHANNELS];
+      NodeInput off = node_input(t_next, rotate, 0.5);
+      MD_C_CalcOutput(&t_next, off.position, off.velocity, off.acceleration, forces, outputs, &s.status, s.message);
+      ok(&s, "MD_C_CalcOutput (another motion)");
+    }
     MD_C_CalcOutput(&t_next, in.position, in.velocity, in.acceleration, record->forces[n + 1],
                     record->outputs[n + 1], &s.status, s.message);
     ok(&s, "MD_C_CalcOutput");
@@ -340,6 +347,30 @@ static void matches_core_abi(const char *deck_path, const char *deck_text, bool 
       CableDyn_Step(core, DT, q, v, a, N_DOF, &converged, &stalled, &iterations, &status);
       CHECK(status == CD_C_OK && converged, "CableDyn_Step at t = %g", t_next);
     }
+    if (n % 50 == 25) {
+      /* CalcOutput at another motion: the loads with the ends moved there (the core ABI's
+       * UpdateStates, bracketed by a checkpoint), and the state left as it was */
+      NodeInput off = node_input(t_next, rotate, 0.3);
+      double off_reference[6];
+      int64_t size = 0;
+      unsigned char *record;
+      CableDyn_CheckpointSize(core, &size, &status);
+      record = malloc((size_t)size);
+      CableDyn_Checkpoint(core, record, size, &status);
+      MD_C_CalcOutput(&t_next, off.position, off.velocity, off.acceleration, forces, outputs, &s.status, s.message);
+      ok(&s, "MD_C_CalcOutput (another motion)");
+      core_motion(&off, offsets, q_seed, q, v, a);
+      CableDyn_UpdateStates(core, q, v, a, N_DOF, &status);
+      CableDyn_CalcOutput(core, loads, N_DOF, &status);
+      CHECK(status == CD_C_OK, "core UpdateStates/CalcOutput at another motion");
+      core_node_loads(loads, q, &off, off_reference);
+      for (c = 0; c < 3; ++c)
+        CHECK(close_to(forces[c], off_reference[c], fabs(off_reference[2]), &worst_force),
+              "t = %g: load %d at another motion: binding %.9g core %.17g", t_next, c, forces[c], off_reference[c]);
+      CableDyn_Restore(core, record, size, &status);
+      CHECK(status == CD_C_OK, "core restore");
+      free(record);
+    }
     MD_C_CalcOutput(&t_next, in.position, in.velocity, in.acceleration, forces, outputs, &s.status, s.message);
     ok(&s, "MD_C_CalcOutput");
     core_motion(&in, offsets, q_seed, q, v, a);
@@ -383,7 +414,7 @@ static void correction_is_bit_identical(const char *deck_text) {
   md_run(deck_text, 2, false, steps, 2, 0.05, true, &corrected);
   md_run(deck_text, 2, false, steps, 1, 0.05, false, &uncorrected);
   CHECK(memcmp(&single, &corrected, sizeof single) == 0,
-        "two corrections per step differ from single steps with the final inputs");
+        "two corrections per step (and outputs at another motion) differ from single steps with the final inputs");
   /* the test can fail: the predictor inputs alone give other results */
   CHECK(memcmp(&single, &uncorrected, sizeof single) != 0, "predictor-only run equals the corrected one");
   printf("%d steps, two corrections each: memcmp-identical to single steps; predictor-only FairTen1 at the end "

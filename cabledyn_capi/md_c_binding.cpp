@@ -20,10 +20,10 @@ namespace {
 // auxiliary paths resolve against the working directory, as the Fortran binding's do.
 constexpr const char* kTextDeckName = "MD_C_Init input string";
 
-// OpenFAST's EqualRealNos for doubles: equal to 100 ulps of the larger magnitude.
+// OpenFAST's EqualRealNos for doubles: |a - b| <= max(|a + b|, 1) 100 eps / 2.
 bool equal_real(double a, double b) {
-  const double scale = std::max({std::abs(a), std::abs(b), 1.0});
-  return std::abs(a - b) <= 100.0 * std::numeric_limits<double>::epsilon() * scale;
+  const double scale = std::max(std::abs(a + b), 1.0);
+  return std::abs(a - b) <= scale * 50.0 * std::numeric_limits<double>::epsilon();
 }
 
 bool carried_by_node(model::PointKind kind) {

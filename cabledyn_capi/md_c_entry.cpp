@@ -182,7 +182,11 @@ void MD_C_CalcOutput(const double* time, const float positions[6], const float v
       force_values[c] = to_float(loads.force[c], "FORCES", c);
       force_values[3 + c] = to_float(loads.moment[c], "FORCES", 3 + c);
     }
-    for (std::size_t k = 0; k < values.size(); ++k) outputs[k] = to_float(values[k], "OUTPUTS", static_cast<int>(k));
+    std::vector<float> output_values(values.size());
+    for (std::size_t k = 0; k < values.size(); ++k)
+      output_values[k] = to_float(values[k], "OUTPUTS", static_cast<int>(k));
+    // written only once everything converted: on failure both stay zero
+    std::copy(output_values.begin(), output_values.end(), outputs);
     std::copy(force_values, force_values + 6, forces);
     return MD_C_ERRID_NONE;
   });

@@ -6,7 +6,7 @@
  *
  * usage: md_c_face_test <case> <host deck> <example deck with its motionFile>
  * cases: surge_matches_core_abi, rotation_matches_core_abi, correction_is_bit_identical,
- *        interp_orders, deck_path_and_text, bad_calls */
+ *        interp_orders, deck_path_and_text, soft_nonconvergence_warns, bad_calls */
 #include <math.h>
 #include <stdbool.h>
 #include <stdio.h>
@@ -558,6 +558,36 @@ static void bad_calls(const char *deck_path, const char *deck_text, const char *
   ok(&s, "MD_C_End");
 }
 
+/* A step that cannot converge (one Newton iteration at an unreachable tolerance) commits its
+ * best iterate and says so with ErrID_Warn; the loads stay finite. */
+static void soft_nonconvergence_warns(const char *deck_text) {
+  static char names[MD_C_CHANNEL_BUFFER_LEN], units[MD_C_CHANNEL_BUFFER_LEN];
+  static const float zero[6] = {0, 0, 0, 0, 0, 0};
+  const char *anchor = strstr(deck_text, "\n0.4                rhoInf");
+  char *deck = malloc(strlen(deck_text) + 64);
+  float forces[6], outputs[N_CHANNELS];
+  double t = 0.0, t_next = DT;
+  int n = 0, c;
+  Status s;
+  NodeInput in = node_input(2.0, false, 0.0);
+  CHECK(anchor != NULL, "the example has its rhoInf row");
+  if (anchor == NULL || deck == NULL) return;
+  memcpy(deck, deck_text, (size_t)(anchor - deck_text) + 1);
+  strcpy(deck + (anchor - deck_text) + 1, "dynamic_solver 1e-30 1e-300 1 0\n");
+  strcat(deck, anchor + 1);
+  md_init_text(deck, 1, zero, &n, names, units, &s);
+  free(deck);
+  if (!ok(&s, "MD_C_Init")) return;
+  MD_C_UpdateStates(&t, &t_next, in.position, in.velocity, in.acceleration, &s.status, s.message);
+  CHECK(s.status == MD_C_ERRID_WARN && strstr(s.message, "did not converge") != NULL, "status %d, message \"%s\"",
+        s.status, s.message);
+  printf("  %d: %s\n", s.status, s.message);
+  MD_C_CalcOutput(&t_next, in.position, in.velocity, in.acceleration, forces, outputs, &s.status, s.message);
+  ok(&s, "MD_C_CalcOutput after the unconverged step");
+  for (c = 0; c < 6; ++c) CHECK(isfinite(forces[c]), "force %d is finite", c);
+  MD_C_End(&s.status, s.message);
+}
+
 int main(int argc, char **argv) {
   int length;
   char *deck_text;
@@ -576,6 +606,8 @@ int main(int argc, char **argv) {
     interp_orders(deck_text);
   else if (strcmp(argv[1], "deck_path_and_text") == 0)
     deck_path_and_text(argv[2], deck_text);
+  else if (strcmp(argv[1], "soft_nonconvergence_warns") == 0)
+    soft_nonconvergence_warns(deck_text);
   else if (strcmp(argv[1], "bad_calls") == 0)
     bad_calls(argv[2], deck_text, argv[3]);
   else {

@@ -14,7 +14,12 @@ add_library(cabledyn SHARED
   moordyn_objects.cpp
   moordyn_state.cpp
   moordyn_waves.cpp
-  moordyn_v1.cpp)
+  moordyn_v1.cpp
+  # The OpenFAST MoorDyn C-binding face (include/cabledyn/moordyn/MoorDyn_C.h).
+
+  md_c_platform.cpp
+  md_c_binding.cpp
+  md_c_entry.cpp)
 add_library(CableDyn::cabledyn ALIAS cabledyn)
 target_include_directories(cabledyn PUBLIC
   "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>"

@@ -1,5 +1,6 @@
 # Fails unless every dynamic symbol libcabledyn defines is a function of a public header: the
-# core ABI (CableDyn_*) or the MoorDyn face (include/cabledyn/moordyn/).
+# core ABI (CableDyn_*), the MoorDyn face (include/cabledyn/moordyn/) or the OpenFAST MoorDyn
+# C-binding face (MD_C_*, include/cabledyn/moordyn/MoorDyn_C.h).
 find_program(NM nm REQUIRED)
 execute_process(COMMAND ${NM} -D --defined-only "${LIBRARY}"
   OUTPUT_VARIABLE symbols RESULT_VARIABLE rc)
@@ -14,9 +15,9 @@ foreach(line IN LISTS lines)
     if(name MATCHES "^CABLEDYN_1$")
       continue()  # the version-script node itself
     endif()
-    # The core ABI, then the MoorDyn face (MoorDyn2.h and object headers, v1 MoorDyn.h).
+    # The core ABI, the MD_C face, then the MoorDyn face (MoorDyn2.h and object headers, v1 MoorDyn.h).
     string(REGEX REPLACE "@@CABLEDYN_1$" "" bare "${name}")
-    if(NOT bare MATCHES "^(CableDyn|MoorDyn)_[A-Za-z0-9_]+$" AND NOT bare MATCHES
+    if(NOT bare MATCHES "^(CableDyn|MoorDyn)_[A-Za-z0-9_]+$" AND NOT bare MATCHES "^MD_C_(Init|UpdateStates|CalcOutput|End)$" AND NOT bare MATCHES
        "^(MoorDynInit|MoorDynStep|MoorDynClose|externalWaveKinInit|getWaveKinCoordinates|setWaveKin|GetFairTen|GetFASTtens|GetPointPos|GetPointForce|GetNodePos|AllOutput|SetDisableConsole|WaveNumber)$")
       message(FATAL_ERROR "libcabledyn exports a non-ABI symbol: ${name}")
     endif()

@@ -229,7 +229,7 @@ double HermiteLineStepper::residual_norm(const Eigen::VectorXd& reduced, double 
 
 StepOutcome HermiteLineStepper::attempt(const HermiteLineState& committed, double t, double dt,
                                         const EndMotions& ends_next, bool constant_acceleration,
-                                        HermiteLineState& next) {
+                                        HermiteLineState& next, bool start_on_previous_factor) {
   const GeneralisedAlpha& s = scheme_;
   const int n = line_.dof_count();
   StepOutcome outcome;
@@ -296,7 +296,14 @@ StepOutcome HermiteLineStepper::attempt(const HermiteLineState& committed, doubl
     dofs_.gather(g_, g_free_);
   };
 
-  evaluate(next.q, true);
+  // Full Newton assembles the tangent at every iterate; on a reused factor (modified_newton
+  // within the step, or the previous step's factor) it is assembled only when a fresh
+  // factorisation is due.
+  // Whether the next iterate's tangent is wanted: always in full Newton off the previous
+  // step's factor; never on a reused factor (assembled only when a fresh one is due).
+  auto wants_tangent = [&](bool on_previous_factor) { return !(settings_.modified_newton || on_previous_factor); };
+  evaluate(next.q, wants_tangent(start_on_previous_factor));
+  bool tangent_current = wants_tangent(start_on_previous_factor);
   outcome.force_scale = force_scale(committed, inertia_);
   double norm = residual_norm(g_free_, outcome.force_scale);
   auto converged = [&](double value) {
@@ -305,14 +312,23 @@ StepOutcome HermiteLineStepper::attempt(const HermiteLineState& committed, doubl
       if (std::abs(g_free_[k]) > settings_.newton.absolute_tolerance) return false;
     return true;
   };
-  bool factored = false;
+  bool on_previous = start_on_previous_factor;  // iterating on the previous step's factor
+  bool factor_usable = start_on_previous_factor;
+  bool factor_fresh_here = false;               // the factor was built at the current iterate
+  bool last_contracted = true;                  // the last update cut the residual to <= 1/4
+  int previous_iterations = 0;
+  last_attempt_factorisations_ = 0;
   for (outcome.iterations = 0; outcome.iterations < settings_.newton.max_iterations; ++outcome.iterations) {
-    if (converged(norm)) {
+    // On the previous step's factor the iterate must reach 0.3 of the tolerance (a reused
+    // factor converges linearly; spec "Time integration").
+    const bool met = converged(norm) &&
+                     (!on_previous || norm <= 0.3 * settings_.newton.relative_tolerance || norm == 0.0);
+    if (met) {
       // One correction beyond the tolerance with the last factorisation (spec: r_n enters
       // every later step, so a loose tolerance must not bias the response).
       // Without a factorisation of this step (the predictor already within tolerance), the
       // previous step's factors serve if they were built for the same dt.
-      if (factored || (factored_dt_ == dt && lu_.factorized())) {
+      if (factor_usable || (factored_dt_ == dt && lu_.factorized())) {
         lu_.solve_in_place(g_free_);
         dofs_.add_scaled(g_free_, -1.0, next.q);
         evaluate(next.q, false);
@@ -322,23 +338,38 @@ StepOutcome HermiteLineStepper::attempt(const HermiteLineState& committed, doubl
       outcome.residual_norm = norm;
       return outcome;
     }
-    if (!lu_.factorize(tangent_).ok) {
-      factored_dt_ = 0.0;
-      break;
+    bool fresh;
+    if (on_previous) fresh = previous_iterations >= 3 || !last_contracted;
+    else if (settings_.modified_newton) fresh = !factor_usable || !last_contracted;
+    else fresh = true;
+    if (fresh) {
+      on_previous = false;
+      if (!tangent_current) evaluate(next.q, true);  // the same residual, now with its tangent
+      if (!lu_.factorize(tangent_).ok) {
+        factored_dt_ = 0.0;
+        break;
+      }
+      factor_usable = true;
+      factor_fresh_here = true;
+      factored_dt_ = dt;
+      ++factorisations_;
+      ++last_attempt_factorisations_;
+    } else {
+      factor_fresh_here = false;
+      if (on_previous) ++previous_iterations;
     }
-    factored = true;
-    factored_dt_ = dt;
-    ++factorisations_;
     correction_ = g_free_;
     lu_.solve_in_place(correction_);
     // Backtracking: halve the step until the residual decreases.
     a_work_ = next.q;  // the iterate the search starts from
     double step = 1.0;
     bool accepted = false;
+    const double before = norm;
     for (int backtrack = 0; backtrack <= settings_.newton.max_backtracks; ++backtrack) {
       next.q = a_work_;
       dofs_.add_scaled(correction_, -step, next.q);
-      evaluate(next.q, true);
+      tangent_current = wants_tangent(on_previous);
+      evaluate(next.q, tangent_current);
       const double trial = residual_norm(g_free_, outcome.force_scale);
       if (std::isfinite(trial) && trial < norm) {
         norm = trial;
@@ -347,7 +378,17 @@ StepOutcome HermiteLineStepper::attempt(const HermiteLineState& committed, doubl
       }
       step *= 0.5;
     }
-    if (!accepted) break;
+    if (!accepted) {
+      if (factor_fresh_here) break;
+      // A stale factor that finds no descent: back to the iterate, on a fresh factor.
+      next.q = a_work_;
+      evaluate(next.q, true);
+      tangent_current = true;
+      norm = residual_norm(g_free_, outcome.force_scale);
+      last_contracted = false;
+      continue;
+    }
+    last_contracted = norm <= 0.25 * before;
   }
   outcome.residual_norm = norm;
   outcome.converged = false;
@@ -373,14 +414,45 @@ StepOutcome HermiteLineStepper::step(const HermiteLineState& committed, double t
     }
     constant_acceleration = unbalanced <= 0.25 * inertial;
   }
-  if (constant_acceleration) {
-    const StepOutcome outcome = attempt(committed, t, dt, ends_next, true, next);
-    if (outcome.converged) return outcome;
-    StepOutcome retry = attempt(committed, t, dt, ends_next, false, next);
-    retry.iterations += outcome.iterations;
-    return retry;
+  // The previous step's factor on the constant-acceleration branch (spec "Time integration"),
+  // unless the back-off says the reuse has stopped paying.
+  bool reuse = false;
+  if (backoff_left_ > 0) {
+    --backoff_left_;
+  } else {
+    reuse = settings_.reuse_factor_across_steps && constant_acceleration && factored_dt_ == dt &&
+            lu_.factorized();
   }
-  return attempt(committed, t, dt, ends_next, false, next);
+  int iterations = 0;
+  if (constant_acceleration) {
+    if (reuse) {
+      const StepOutcome outcome = attempt(committed, t, dt, ends_next, true, next, true);
+      iterations += outcome.iterations;
+      if (outcome.converged) {
+        // It saved nothing when it needed as many factorisations as the last fresh step: the
+        // next 1, 2, 4, ... 32 steps (doubling while it keeps failing) factorise fresh.
+        if (last_attempt_factorisations_ >= fresh_step_factorisations_) {
+          consecutive_unprofitable_ = std::min(consecutive_unprofitable_ + 1, 6);
+          backoff_left_ = std::min(1 << (consecutive_unprofitable_ - 1), 32);
+        } else {
+          consecutive_unprofitable_ = 0;
+        }
+        return outcome;
+      }
+      // A step that fails on the reused factor is re-solved on a fresh one.
+    }
+    StepOutcome outcome = attempt(committed, t, dt, ends_next, true, next, false);
+    outcome.iterations += iterations;
+    if (outcome.converged) {
+      fresh_step_factorisations_ = last_attempt_factorisations_;
+      return outcome;
+    }
+    iterations = outcome.iterations;
+  }
+  StepOutcome retry = attempt(committed, t, dt, ends_next, false, next, false);
+  if (retry.converged) fresh_step_factorisations_ = last_attempt_factorisations_;
+  retry.iterations += iterations;
+  return retry;
 }
 
 bool HermiteLineStepper::needs_subdivision(const HermiteLineState& from, const HermiteLineState& to) const {

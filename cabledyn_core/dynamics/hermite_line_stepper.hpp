@@ -7,7 +7,9 @@
 // the tolerance), "Adaptive step subdivision" (n = 4, 16, ... substeps with the quintic
 // prescribed trajectory, its chord, turn and |m| triggers).
 //
-// Not yet on this path: modified Newton and factor reuse (docs/theory_hermite_cable.md).
+// Modified Newton (modified_newton) and the previous step's factor on the constant-
+// acceleration branch (quarter-contraction rule, at most three iterations, 0.3 of the
+// tolerance, the doubling back-off up to 32 steps) as the spec's "Time integration" gives them.
 #pragma once
 
 #include <string>
@@ -50,6 +52,12 @@ struct HermiteStepperSettings {
   /// END CONNECTIONS; their directions are the constant d of an end that does not turn (a
   /// turning end passes its EndDirections to initialize/step/advance).
   line::HermiteEndConnections connections;
+  /// modified_newton: reuse the factorised tangent within a step while each iterate cuts the
+  /// residual to a quarter of the previous one (rebuilt otherwise; the tolerance is the same).
+  bool modified_newton{false};
+  /// Start a constant-acceleration step on the previous step's factor (standalone runs; a
+  /// coupled aggregate factorises every step, because the factor is not checkpointed).
+  bool reuse_factor_across_steps{true};
 };
 
 /// The quintic (C^2) trajectory through position, velocity and acceleration at both ends of an
@@ -130,7 +138,8 @@ class HermiteLineStepper {
                             bool predictor, double a_weight) const;
   bool needs_subdivision(const HermiteLineState& from, const HermiteLineState& to) const;
   StepOutcome attempt(const HermiteLineState& committed, double t, double dt,
-                      const EndMotions& ends_next, bool constant_acceleration, HermiteLineState& next);
+                      const EndMotions& ends_next, bool constant_acceleration, HermiteLineState& next,
+                      bool start_on_previous_factor);
 
   const line::HermiteLine& line_;
   GeneralisedAlpha scheme_;
@@ -153,6 +162,10 @@ class HermiteLineStepper {
   bool holding_interval_mass_{false};
   HermiteLineState next_work_, substep_current_, substep_trial_;  // advance()'s workspace  // inside advance(): step() keeps the interval's mass
   double factored_dt_{0.0};  // the dt the factors in lu_ were built for (0: none usable)
+  int last_attempt_factorisations_{0};  // fresh factorisations of the last attempt
+  int fresh_step_factorisations_{1};    // ... of the last step that started on a fresh factor
+  int consecutive_unprofitable_{0};     // steps in a row whose reuse saved nothing
+  int backoff_left_{0};                 // steps still to factorise fresh
   long subdivided_intervals_{0};
   int largest_subdivision_{1};
 };

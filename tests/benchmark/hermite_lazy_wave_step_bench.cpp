@@ -2,7 +2,10 @@
 // lozon_gomex80_power_cable.dat with its sections meshed into about 100 and 400 elements) under
 // a 3 m, 12 s heave of its hang-off, z_A(t) = z_0 - 3 (1 - cos(2 pi t / 12)) m, at dt = 0.05 s,
 // in still water (drag, added mass). One benchmark iteration is one step; the counters give
-// the Newton iterations and tangent factorisations per step and the real-time factor.
+// the Newton iterations and tangent factorisations per step and the real-time factor. The
+// second argument selects the tangent policy: 0 full Newton with a fresh factor every step,
+// 1 the standalone default (the previous step's factor on the constant-acceleration branch),
+// 2 that plus modified_newton within the step.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -24,7 +27,10 @@ void HeaveLazyWave(benchmark::State& bench) {
   const Eigen::Vector3d hang_off = test::kGomex80HangOff, anchor = test::kGomex80Anchor;
   const auto statics = statics::solve_hermite_cable_statics(line, hang_off, anchor);
   const env::StillWater water;
-  dynamics::HermiteLineStepper stepper(line, dynamics::GeneralisedAlpha::from_rho_inf(0.4), {}, &water);
+  dynamics::HermiteStepperSettings settings;
+  settings.reuse_factor_across_steps = bench.range(1) >= 1;
+  settings.modified_newton = bench.range(1) >= 2;
+  dynamics::HermiteLineStepper stepper(line, dynamics::GeneralisedAlpha::from_rho_inf(0.4), settings, &water);
   dynamics::HermiteLineState state;
   state.q = statics.q;
   state.v.setZero(line.dof_count());
@@ -61,6 +67,10 @@ void HeaveLazyWave(benchmark::State& bench) {
 }
 
 // 480 steps = 24 s, two heave periods.
-BENCHMARK(HeaveLazyWave)->Arg(100)->Arg(400)->Iterations(480)->Unit(benchmark::kMicrosecond);
+BENCHMARK(HeaveLazyWave)
+    ->ArgsProduct({{100, 400}, {0, 1, 2}})
+    ->ArgNames({"elements", "policy"})
+    ->Iterations(480)
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

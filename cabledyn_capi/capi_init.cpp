@@ -78,7 +78,14 @@ int init_deck(Handle& handle, const char* deck_path, int deck_path_len) {
   settings.use = cabledyn::deck::DeckUse::kStandalone;
   const cabledyn::deck::Deck deck = cabledyn::deck::read_deck(path, settings);
   refuse_host_owned_features(deck);
-  auto model = std::make_unique<cabledyn::model::Model>(cabledyn::model::deck_to_spec(deck), &handle.messages);
+  cabledyn::model::ModelSpec spec = cabledyn::model::deck_to_spec(deck);
+  // Bending cables run standalone; the ABI's layout and checkpoint do not carry them yet.
+  if (!spec.hermite_lines.empty())
+    throw InputError("deck line " + std::to_string(spec.hermite_lines.front().deck_line),
+                     "LINE " + std::to_string(spec.hermite_lines.front().id) + " (a finite-EI line, EI > 0)",
+                     "is not supported through the C ABI in this build (its coupling layout and checkpoint do "
+                     "not carry bending cables yet; the standalone driver runs it)");
+  auto model = std::make_unique<cabledyn::model::Model>(std::move(spec), &handle.messages);
   // OUTPUTS are parsed and checked (a host may evaluate them with CableDyn_EvalChannel); no
   // file is written.
   std::vector<cabledyn::io::ChannelToken> tokens;

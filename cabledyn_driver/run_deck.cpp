@@ -1,5 +1,6 @@
 #include "run_deck.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -89,25 +90,40 @@ std::string fixed(double value, int digits) {
 
 std::string e_format(double value) { return io::format_es(value == 0.0 ? 0.0 : value, 13, 5, 3); }
 
+// The console's line of one line's fairlead state: the force on End A and the tangent there.
+void report_fairlead(int id, const Eigen::Vector3d& force, const io::TangentAngles& tangent, std::ostream& err) {
+  const double force_inclination =
+      std::atan2(-force.z(), std::hypot(force.x(), force.y())) * 180.0 / 3.14159265358979323846;
+  err << "  Line " << id << " fairlead effective tension: " << e_format(force.norm()) << " N\n";
+  err << "     force [Fx, Fy, Fz]: [" << e_format(force.x()) << ", " << e_format(force.y()) << ", "
+      << e_format(force.z()) << "] N, inclination=" << io::format_f(force_inclination, 9, 3) << " deg\n";
+  err << "     line tangent: inclination=" << io::format_f(tangent.inclination, 9, 3)
+      << " deg, declination=" << io::format_f(tangent.declination, 9, 3)
+      << " deg, azimuth=" << io::format_f(tangent.azimuth, 9, 3) << " deg\n";
+}
+
 void report_initial_state(const model::Model& model, std::ostream& err) {
   int sections = 0;
   for (const model::LineSpec& line : model.spec().lines) sections += static_cast<int>(line.sections.size());
-  err << "  Created CableDyn model: " << model.lines().size() << " line object(s), " << model.points().size()
-      << " point(s), " << sections << " section(s) [EI=0: " << model.lines().size() << ", finite-EI: 0].\n";
+  for (const model::HermiteLineSpec& line : model.spec().hermite_lines)
+    sections += static_cast<int>(line.sections.size());
+  const std::size_t ei0 = model.lines().size(), finite = model.hermite_lines().size();
+  err << "  Created CableDyn model: " << ei0 + finite << " line object(s), " << model.points().size()
+      << " point(s), " << sections << " section(s) [EI=0: " << ei0 << ", finite-EI: " << finite << "].\n";
   err << "  Initial conditions: Newton static equilibrium with load continuation completed.\n";
   err << "  Fairlead convention: force is on End A toward End B; inclinations are signed below horizontal.\n";
   for (const model::LineResult& line : model.lines()) {
-    const Eigen::Vector3d force = line.end_force.head<3>();
     const std::span<const double> positions{line.state->q.data(), static_cast<std::size_t>(line.state->q.size())};
-    const io::TangentAngles tangent = io::node_tangent_angles(positions, 0);
-    const double force_inclination =
-        std::atan2(-force.z(), std::hypot(force.x(), force.y())) * 180.0 / 3.14159265358979323846;
-    err << "  Line " << line.id << " fairlead effective tension: " << e_format(force.norm()) << " N\n";
-    err << "     force [Fx, Fy, Fz]: [" << e_format(force.x()) << ", " << e_format(force.y()) << ", "
-        << e_format(force.z()) << "] N, inclination=" << io::format_f(force_inclination, 9, 3) << " deg\n";
-    err << "     line tangent: inclination=" << io::format_f(tangent.inclination, 9, 3)
-        << " deg, declination=" << io::format_f(tangent.declination, 9, 3)
-        << " deg, azimuth=" << io::format_f(tangent.azimuth, 9, 3) << " deg\n";
+    report_fairlead(line.id, line.end_force.head<3>(), io::node_tangent_angles(positions, 0), err);
+  }
+  for (const model::HermiteLineResult& line : model.hermite_lines()) {
+    report_fairlead(line.id, line.end_force.head<3>(), io::tangent_angles(line.state->q.segment<3>(3)), err);
+    const double peak = *std::max_element(line.node_curvature.begin(), line.node_curvature.end());
+    const double least = *std::min_element(line.element_tension.begin(), line.element_tension.end());
+    err << "     finite-EI statics: " << line.static_stages << " continuation stage(s), " << line.static_iterations
+        << " iteration(s), residual " << e_format(line.static_residual) << ", " << line.line->element_count()
+        << " element(s), " << line.grounded_nodes << " grounded node(s), peak curvature " << e_format(peak)
+        << " 1/m, least element-mean axial force " << e_format(least) << " N\n";
   }
   err << " CableDyn initialization completed.\n";
 }
@@ -186,12 +202,31 @@ int fail(std::ostream& err, int code) {
   return code;
 }
 
-void write_static_files(const std::string& root, const model::Model& model) {
-  io::write_static_profile(io::static_profile_path(root), io::StaticProfileRoute::kStatic,
-                           model::static_profile(model));
+// The static profile's title: the static route's, the Hermite route's, or the mixed deck's.
+io::StaticProfileRoute profile_route(const model::Model& model) {
+  if (model.hermite_lines().empty()) return io::StaticProfileRoute::kStatic;
+  return model.lines().empty() ? io::StaticProfileRoute::kHermite : io::StaticProfileRoute::kCoupled;
+}
+
+// The .out title of a dynamic run: EI = 0 lines, bending cables only, or both.
+io::OutputRoute dynamic_route(const model::ModelSpec& spec) {
+  if (spec.hermite_lines.empty()) return io::OutputRoute::kDynamicLine;
+  return spec.lines.empty() ? io::OutputRoute::kHermite : io::OutputRoute::kMixed;
+}
+
+// The static profile, and the static p/t tables of lines that ask for them (static runs only).
+void write_static_files(const std::string& root, const model::Model& model, bool line_tables) {
+  io::write_static_profile(io::static_profile_path(root), profile_route(model), model::static_profile(model));
+  if (!line_tables) return;
   for (const model::LineResult& line : model.lines()) {
     const model::LineSpec& spec = model.spec().lines[model.line_index(line.id)];
     const std::span<const double> positions{line.state->q.data(), static_cast<std::size_t>(line.state->q.size())};
+    if (spec.write_positions) io::write_static_line_positions(root, line.id, positions);
+    if (spec.write_tensions) io::write_static_line_tensions(root, line.id, line.element_tension);
+  }
+  for (const model::HermiteLineResult& line : model.hermite_lines()) {
+    const model::HermiteLineSpec& spec = model.spec().hermite_lines[model.hermite_line_index(line.id)];
+    const std::span<const double> positions{line.positions.data(), static_cast<std::size_t>(line.positions.size())};
     if (spec.write_positions) io::write_static_line_positions(root, line.id, positions);
     if (spec.write_tensions) io::write_static_line_tensions(root, line.id, line.element_tension);
   }
@@ -221,6 +256,7 @@ int run_deck(const std::string& deck_path, const std::string& out_root, std::ost
 
   std::vector<int> line_ids;
   for (const model::LineSpec& line : prepared.spec.lines) line_ids.push_back(line.id);
+  for (const model::HermiteLineSpec& line : prepared.spec.hermite_lines) line_ids.push_back(line.id);
   if (auto conflict = overwrite_conflict(out_root, deck_path, prepared.inputs, line_ids)) {
     err << *conflict << "\n";
     return fail(err, 1);
@@ -236,8 +272,11 @@ int run_deck(const std::string& deck_path, const std::string& out_root, std::ost
     return fail(err, 1);
   }
 
-  const bool dynamic = prepared.spec.clock.is_dynamic();
-  const io::OutputRoute route = dynamic ? io::OutputRoute::kDynamicLine : io::OutputRoute::kStatic;
+  // TMax 0 selects the static initialisation only (docs/options.md); a deck with bending
+  // cables then takes the static route and its files.
+  const bool dynamic = prepared.spec.clock.is_dynamic() &&
+                       (prepared.spec.hermite_lines.empty() || *prepared.spec.clock.t_max > 0.0);
+  const io::OutputRoute route = dynamic ? dynamic_route(prepared.spec) : io::OutputRoute::kStatic;
   std::vector<double> values;
   try {
     try {
@@ -254,7 +293,7 @@ int run_deck(const std::string& deck_path, const std::string& out_root, std::ost
       io::TimeSeriesWriter table = io::open_main_output(out_root, route, channels);
       model::channel_values(*model, channels, values);
       table.write_row(0.0, values);
-      write_static_files(out_root, *model);
+      write_static_files(out_root, *model, true);
       ranges.sample(*model, 0.0);
       ranges.write(out_root);
       out << kDriver << ": converged run written to " << io::main_output_path(out_root) << "\n";
@@ -263,10 +302,24 @@ int run_deck(const std::string& deck_path, const std::string& out_root, std::ost
 
     const double dt = *prepared.spec.clock.dt, t_max = *prepared.spec.clock.t_max;
     const long steps = std::lround(t_max / dt);
+    // The Hermite route writes its converged initial state as .static.out (docs/outputs.md).
+    if (!model->hermite_lines().empty()) write_static_files(out_root, *model, false);
     model->start_dynamics();
     io::TimeSeriesWriter table = io::open_main_output(out_root, route, channels);
     std::vector<io::TimeSeriesWriter> position_files, tension_files;
     std::vector<int> position_lines, tension_lines;
+    std::vector<int> cable_position_lines, cable_tension_lines;  // into hermite_lines()
+    for (const model::HermiteLineResult& line : model->hermite_lines()) {
+      const model::HermiteLineSpec& spec = prepared.spec.hermite_lines[model->hermite_line_index(line.id)];
+      if (spec.write_positions) {
+        position_files.push_back(io::open_line_positions_history(out_root, line.id, line.line->node_count()));
+        cable_position_lines.push_back(model->hermite_line_index(line.id));
+      }
+      if (spec.write_tensions) {
+        tension_files.push_back(io::open_line_tensions_history(out_root, line.id, line.line->element_count()));
+        cable_tension_lines.push_back(model->hermite_line_index(line.id));
+      }
+    }
     for (const model::LineResult& line : model->lines()) {
       const model::LineSpec& spec = prepared.spec.lines[model->line_index(line.id)];
       if (spec.write_positions) {
@@ -281,12 +334,16 @@ int run_deck(const std::string& deck_path, const std::string& out_root, std::ost
     const auto write_rows = [&](double t) {
       model::channel_values(*model, channels, values);
       table.write_row(t, values);
+      // The bending cables' files come first (opened first), then the EI = 0 lines'.
+      const std::size_t cable_p = cable_position_lines.size(), cable_t = cable_tension_lines.size();
       for (std::size_t k = 0; k < position_files.size(); ++k) {
-        const auto& q = model->lines()[position_lines[k]].state->q;
+        const Eigen::VectorXd& q = k < cable_p ? model->hermite_lines()[cable_position_lines[k]].positions
+                                               : model->lines()[position_lines[k - cable_p]].state->q;
         position_files[k].write_row(t, std::span<const double>(q.data(), static_cast<std::size_t>(q.size())));
       }
       for (std::size_t k = 0; k < tension_files.size(); ++k)
-        tension_files[k].write_row(t, model->lines()[tension_lines[k]].element_tension);
+        tension_files[k].write_row(t, k < cable_t ? model->hermite_lines()[cable_tension_lines[k]].element_tension
+                                                  : model->lines()[tension_lines[k - cable_t]].element_tension);
       ranges.sample(*model, t);
     };
     write_rows(0.0);
@@ -320,10 +377,23 @@ int run_deck(const std::string& deck_path, const std::string& out_root, std::ost
     if (stats.subdivided_intervals > 0)
       out << "Recovery audit: " << stats.subdivided_intervals << " interval(s) subdivided, deepest halving dt/"
           << (1 << stats.deepest_halving) << ".\n";
+    if (!model->hermite_lines().empty()) {
+      const model::HermiteRunStats cable = model->hermite_stats();
+      out << "Finite-EI recovery: " << cable.subdivided_intervals << " interval(s) subdivided, largest subdivision "
+          << cable.largest_subdivision << " substep(s).\n";
+      if (cable.worst_tensile.occurred)
+        out << "Tensile monitor: line " << cable.tensile_line << " worst three-element mean axial force "
+            << e_format(cable.worst_tensile.mean_force) << " N against " << e_format(cable.worst_tensile.threshold)
+            << " N at element " << cable.worst_tensile.centre_element + 1 << ", t = "
+            << io::format_f(cable.worst_tensile.time, 12, 3) << " s.\n";
+      else if (prepared.spec.hermite.tensile_safety != dynamics::TensileSafety::kOff)
+        out << "Tensile monitor: no element-mean compression beyond the tolerance.\n";
+    }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    out << "Run summary: " << steps << " step(s) of " << model->lines().size() << " line(s), "
+    const std::size_t line_count = model->lines().size() + model->hermite_lines().size();
+    out << "Run summary: " << steps << " step(s) of " << line_count << " line(s), "
         << fixed(static_cast<double>(iterations) / static_cast<double>(std::max(steps, 1L)) /
-                     static_cast<double>(std::max<std::size_t>(model->lines().size(), 1)), 2)
+                     static_cast<double>(std::max<std::size_t>(line_count, 1)), 2)
         << " Newton iterations per line step, wall " << fixed(wall, 2) << " s ("
         << fixed(t_max / std::max(wall, 1e-9), 0) << "x real time).\n";
     out << kDriver << ": converged run written to " << io::main_output_path(out_root) << "\n";

@@ -100,6 +100,108 @@ void add_vessel(const deck::Deck& deck, ModelSpec& spec) {
   }
 }
 
+// A line is a bending cable when every section's line type has EI > 0; a line mixing EI = 0
+// and EI > 0 sections is refused (unsupported_features).
+bool all_sections_bending(const deck::Deck& deck, const deck::Line& line) {
+  for (const deck::LineSection& section : line.sections) {
+    const deck::LineType* type = deck::find_line_type(deck, section.type_name);
+    if (!type || !(type->ei > 0.0)) return false;
+  }
+  return !line.sections.empty();
+}
+
+bool any_section_bending(const deck::Deck& deck, const deck::Line& line) {
+  for (const deck::LineSection& section : line.sections) {
+    const deck::LineType* type = deck::find_line_type(deck, section.type_name);
+    if (type && type->ei > 0.0) return true;
+  }
+  return false;
+}
+
+bool held_point(const deck::Deck& deck, int id) {
+  const deck::Point* point = nullptr;
+  for (const deck::Point& candidate : deck.points)
+    if (candidate.id == id) point = &candidate;
+  if (!point) return true;  // an unknown id is the validator's and the model's error
+  return point->kind == deck::PointKind::kFixed || point->kind == deck::PointKind::kCoupled ||
+         point->kind == deck::PointKind::kBody;
+}
+
+// What a deck with bending cables asks for that their route does not run yet.
+void refuse_unbuilt_bending(const deck::Deck& deck, std::vector<deck::Diagnostic>& out) {
+  bool any = false;
+  for (const deck::Line& line : deck.lines) {
+    if (!any_section_bending(deck, line)) continue;
+    any = true;
+    const std::string name = "LINE " + std::to_string(line.id);
+    if (!all_sections_bending(deck, line)) {
+      out.push_back(refused(line.line, name + " mixes EI = 0 and EI > 0 sections; a line is either a tension "
+                                              "line (every line type EI = 0) or a bending cable (every line type "
+                                              "EI > 0)"));
+      continue;
+    }
+    if (line.end_a.kind == deck::LineEnd::Kind::kPoint && !held_point(deck, line.end_a.id))
+      out.push_back(unsupported(line.line, "a finite-EI " + name + " with End A on a Free/Connect point",
+                                kLaterPoints));
+    if (line.end_b.kind == deck::LineEnd::Kind::kPoint && !held_point(deck, line.end_b.id))
+      out.push_back(unsupported(line.line, "a finite-EI " + name + " with End B on a Free/Connect point",
+                                kLaterPoints));
+  }
+  if (!any) return;
+  const deck::Options& o = deck.options;
+  if (o.current.value.kind != deck::CurrentSpec::Kind::kNone)
+    out.push_back(unsupported(o.current.line, "the static equilibrium of a finite-EI line in a current (OPTION current)",
+                              kLaterBending));
+  if (o.currents.value != 0)
+    out.push_back(unsupported(o.currents.line, "the static equilibrium of a finite-EI line in a current (Currents 1)",
+                              kLaterBending));
+  if (o.friction_mu.value > 0.0 || o.friction_mu_axial.value.value_or(0.0) > 0.0 ||
+      o.friction_mu_lateral.value.value_or(0.0) > 0.0)
+    out.push_back(unsupported(std::max({o.friction_mu.line, o.friction_mu_axial.line, o.friction_mu_lateral.line}),
+                              "seabed friction on a finite-EI line", kLaterBending));
+  if (o.adaptive_mesh.value)
+    out.push_back(unsupported(o.adaptive_mesh.line, "OPTION adaptive_mesh True (finite-EI mesh refinement)",
+                              kLaterBending));
+  if (o.cable_statics.value == deck::CableStatics::kSequenced)
+    out.push_back(unsupported(o.cable_statics.line, "OPTION cable_statics sequenced (mesh sequencing)", kLaterBending));
+  if (o.modified_newton.value)
+    out.push_back(unsupported(o.modified_newton.line, "OPTION modified_newton True on a finite-EI line",
+                              kLaterBending));
+}
+
+dynamics::TensileSafety tensile_safety(deck::TensileSafety mode) {
+  switch (mode) {
+    case deck::TensileSafety::kWarn: return dynamics::TensileSafety::kWarn;
+    case deck::TensileSafety::kError: return dynamics::TensileSafety::kError;
+    case deck::TensileSafety::kOff: break;
+  }
+  return dynamics::TensileSafety::kOff;
+}
+
+// The solver's line type of a deck line type, with EQUIVALENT BUOYANCY applied (it rewrites
+// Diam and MassDenInAir with the final rhoW and g).
+line::TensionLineType solver_line_type(const deck::Deck& deck, const deck::LineType& type) {
+  line::TensionLineType solver_type;
+  solver_type.name = type.name;
+  solver_type.diameter = type.diameter;
+  solver_type.mass_per_length = type.mass_per_length;
+  solver_type.axial_stiffness = std::get<deck::LinearStiffness>(type.ea).ea;
+  solver_type.axial_damping = std::get<deck::LinearDamping>(type.ba).value;
+  solver_type.cd_normal = type.cd_normal;
+  solver_type.cd_tangential = type.cd_tangential;
+  solver_type.ca_normal = type.ca_normal;
+  solver_type.ca_tangential = type.ca_tangential;
+  for (const deck::EquivalentBuoyancy& equivalent : deck.equivalent_buoyancy) {
+    if (deck::find_line_type(deck, equivalent.type_name) == &type) {
+      solver_type.diameter = equivalent.diameter;
+      solver_type.mass_per_length = line::dry_mass_from_submerged_weight(
+          equivalent.submerged_weight, equivalent.diameter, deck.options.water_density.value,
+          deck.options.gravity.value);
+    }
+  }
+  return solver_type;
+}
+
 }  // namespace
 
 std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck) {
@@ -116,8 +218,22 @@ std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck) {
   if (!deck.failures.empty()) out.push_back(unsupported(first_line(deck.failures), "FAILURE", kLaterPoints));
   if (!deck.controls.empty()) out.push_back(unsupported(first_line(deck.controls), "CONTROL", "OpenFAST issue"));
   if (!deck.attachments.empty()) out.push_back(unsupported(first_line(deck.attachments), "ATTACHMENTS", kLaterBending));
-  if (!deck.end_connections.empty())
-    out.push_back(unsupported(first_line(deck.end_connections), "END CONNECTIONS", kLaterBending));
+  // A pinned END CONNECTIONS row (Stiffness 0, Pinned, Free, Zero) is the default end and runs;
+  // a rotational spring, a Rigid end and the torsion columns are not built on this route.
+  for (const deck::EndConnection& row : deck.end_connections) {
+    const std::string where = "END CONNECTIONS LINE " + std::to_string(row.line_id) + " End " +
+                              (row.end == deck::LineEndSide::kA ? "A" : "B");
+    if (row.bending.kind != deck::BendingRestraint::Kind::kPinned)
+      out.push_back(unsupported(row.line, where + " Stiffness \"" + row.bending.as_written +
+                                              "\" (a " +
+                                              (row.bending.kind == deck::BendingRestraint::Kind::kRigid
+                                                   ? std::string("Rigid end")
+                                                   : std::string("rotational spring")) +
+                                              "; only a pinned end, Stiffness 0, runs)",
+                                kLaterBending));
+    else if (row.torsion)
+      out.push_back(unsupported(row.line, where + " torsion columns (no torsion model)", "torsion issue"));
+  }
   if (!deck.syrope_ic.empty()) out.push_back(unsupported(first_line(deck.syrope_ic), "SYROPE IC", "constitutive-laws issue"));
   for (const deck::Body& body : deck.bodies)
     if (body.kind == deck::BodyKind::kCoupledPinned)
@@ -135,7 +251,6 @@ std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck) {
     out.push_back(unsupported(deck.options.body_scheme.line, "bodyScheme staggered with Free/Connect points",
                               kLaterPoints));
   for (const deck::LineType& type : deck.line_types) {
-    if (type.ei != 0.0) out.push_back(unsupported(type.line, "a finite-EI line type (" + type.name + ")", kLaterBending));
     if (!std::holds_alternative<deck::LinearStiffness>(type.ea))
       out.push_back(unsupported(type.line, "EA \"" + type.ea_as_written + "\" of line type " + type.name,
                                 "constitutive-laws issue"));
@@ -161,13 +276,14 @@ std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck) {
     for (const deck::LineSection& section : line.sections) {
       ++index;
       const deck::LineType* type = deck::find_line_type(deck, section.type_name);
-      if (type && deck::is_net_buoyant(deck, *type))
+      if (type && type->ei == 0.0 && deck::is_net_buoyant(deck, *type))
         out.push_back(refused(section.line, "LINE " + std::to_string(line.id) + " section " + std::to_string(index) +
                                                 " (line type \"" + type->name +
                                                 "\") is net-buoyant (dry mass <= displaced water mass); give it "
                                                 "EI > 0 (a finite-EI lazy-wave section)"));
     }
   }
+  refuse_unbuilt_bending(deck, out);
   const deck::Options& o = deck.options;
   if (!(o.gravity.value > 0.0) && !deck.lines.empty())
     out.push_back(refused(o.gravity.line, "OPTION g = 0 (no gravity) cannot be run: the EI = 0 static solve "
@@ -240,6 +356,21 @@ ModelSpec deck_to_spec(const deck::Deck& deck, std::vector<MotionSample> motion)
   spec.points_at_deck_position = o.body_ic.value == deck::BodyInitialCondition::kDeck;
 
   for (const deck::Line& row : deck.lines) {
+    if (all_sections_bending(deck, row)) {
+      HermiteLineSpec cable;
+      cable.id = row.id;
+      cable.end_a_point = row.end_a.id;
+      cable.end_b_point = row.end_b.id;
+      cable.write_positions = row.outputs.positions;
+      cable.write_tensions = row.outputs.tensions;
+      cable.deck_line = row.line;
+      for (const deck::LineSection& section : row.sections) {
+        const deck::LineType& type = line_type(deck, section.type_name, section.line);
+        cable.sections.push_back({solver_line_type(deck, type), type.ei, section.length, section.num_segs});
+      }
+      spec.hermite_lines.push_back(std::move(cable));
+      continue;
+    }
     LineSpec line;
     line.id = row.id;
     line.end_a_point = row.end_a.id;
@@ -249,28 +380,22 @@ ModelSpec deck_to_spec(const deck::Deck& deck, std::vector<MotionSample> motion)
     line.deck_line = row.line;
     for (const deck::LineSection& section : row.sections) {
       const deck::LineType& type = line_type(deck, section.type_name, section.line);
-      line::TensionLineType solver_type;
-      solver_type.name = type.name;
-      solver_type.diameter = type.diameter;
-      solver_type.mass_per_length = type.mass_per_length;
-      solver_type.axial_stiffness = std::get<deck::LinearStiffness>(type.ea).ea;
-      solver_type.axial_damping = std::get<deck::LinearDamping>(type.ba).value;
-      solver_type.cd_normal = type.cd_normal;
-      solver_type.cd_tangential = type.cd_tangential;
-      solver_type.ca_normal = type.ca_normal;
-      solver_type.ca_tangential = type.ca_tangential;
-      // EQUIVALENT BUOYANCY rewrites Diam and MassDenInAir with the final rhoW and g.
-      for (const deck::EquivalentBuoyancy& equivalent : deck.equivalent_buoyancy) {
-        if (deck::find_line_type(deck, equivalent.type_name) == &type) {
-          solver_type.diameter = equivalent.diameter;
-          solver_type.mass_per_length = line::dry_mass_from_submerged_weight(
-              equivalent.submerged_weight, equivalent.diameter, o.water_density.value, o.gravity.value);
-        }
-      }
-      line.sections.push_back({solver_type, section.length, section.num_segs});
+      line.sections.push_back({solver_line_type(deck, type), section.length, section.num_segs});
     }
     spec.lines.push_back(std::move(line));
   }
+  spec.hermite.quadrature = {o.axial_quadrature_order.value, o.bending_quadrature_order.value};
+  spec.hermite.force_blend = o.alpha_force_blend.value;
+  spec.hermite.max_substeps = o.recovery_max_substeps.value;
+  spec.hermite.tensile_safety = tensile_safety(o.tensile_safety.value);
+  spec.hermite.tensile_strain_tolerance = o.tensile_strain_tolerance.value;
+  // A current from a WaterKin file reaches the statics too; the Hermite statics in a current
+  // is not built (the option rows are refused by unsupported_features).
+  if (spec.current && !spec.hermite_lines.empty())
+    throw deck::DeckError(deck.file_name, unsupported(o.water_kin.line,
+                                                      "the static equilibrium of a finite-EI line in a current "
+                                                      "(the WaterKin file's current table)",
+                                                      kLaterBending));
   spec.sea = sea_from_deck(deck);
   spec.motion = std::move(motion);
   add_bodies(deck, spec);

@@ -107,6 +107,8 @@ Model::Model(ModelSpec spec, MessageSink* messages)
     if (free.attachments.empty())
       throw InputError(free.name, "attachments", "a Free/Connect point must have at least one line attached");
 
+  build_hermite_lines();
+
   for (const auto& runtime : lines_) {
     LineResult result;
     result.id = runtime->spec.id;
@@ -183,6 +185,7 @@ void Model::solve_statics() {
       messages_->info(name + ": static equilibrium from the " + result.seed + " seed (" + result.stage +
                       ", " + std::to_string(result.iterations) + " iterations)");
   }
+  solve_hermite_statics();
   if (!free_points_.empty() && !spec_.points_at_deck_position) solve_free_point_statics();
   refresh_results();
 }
@@ -190,6 +193,7 @@ void Model::solve_statics() {
 void Model::start_dynamics() {
   for (auto& runtime : lines_)
     runtime->stepper->initialize(runtime->committed, end_motions(*runtime, time_), time_);
+  start_hermite_dynamics();
   if (!free_points_.empty()) start_free_point_dynamics();
   refresh_results();
 }
@@ -215,8 +219,11 @@ void Model::advance(double dt) {
     const bool finite = best.q.allFinite() && best.v.allFinite() && best.a.allFinite();
     if (!commit_unconverged_ || !finite) dynamics::require_converged(report, line_name(runtime->spec.id), t, dt);
   }
+  // The bending cables step into their trial states (throwing before anything commits).
+  step_hermite_lines(t, dt);
   // The line system commits its own lines and points, or throws before anything commits.
   if (!free_points_.empty()) advance_line_system(t, dt);
+  commit_hermite_lines();
   for (std::size_t l = 0; l < lines_.size(); ++l)
     if (std::find(system_lines_.begin(), system_lines_.end(), static_cast<int>(l)) == system_lines_.end())
       std::swap(lines_[l]->committed, lines_[l]->trial);
@@ -237,6 +244,7 @@ void Model::refresh_results() {
     point_results_[runtime.point_a].force += result.end_force.head<3>();
     point_results_[runtime.point_b].force += result.end_force.tail<3>();
   }
+  refresh_hermite_results();
   // A body takes the line-end forces of its points and their moment about its reference.
   for (std::size_t b = 0; b < body_results_.size(); ++b) {
     BodyResult& body = body_results_[b];

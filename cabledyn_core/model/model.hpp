@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 
 #include "cabledyn_core/base/message_sink.hpp"
+#include "cabledyn_core/dynamics/hermite_line_stepper.hpp"
 #include "cabledyn_core/dynamics/tension_line_stepper.hpp"
 #include "cabledyn_core/line/tension_line.hpp"
 #include "cabledyn_core/model/host_motion.hpp"
@@ -35,6 +36,35 @@ struct LineResult {
   std::string static_seed, static_stage;
   /// Node positions of the static equilibrium (the t = 0 reference of the TDP excursion).
   Eigen::VectorXd static_positions;
+};
+
+/// What the model exposes of one bending cable (EI > 0) after statics or a committed step.
+/// The node vectors hold the centreline positions r_i and their rates (3 per node, End A
+/// first), extracted from the 6-per-node Hermite state.
+struct HermiteLineResult {
+  int id{0};
+  const line::HermiteLine* line{nullptr};
+  const dynamics::HermiteLineState* state{nullptr};
+  Eigen::VectorXd positions, velocities, accelerations;  ///< 3 n
+  std::vector<double> element_tension;  ///< N, element-mean axial force EA(|r'| - 1)
+  std::vector<double> node_curvature;   ///< 1/m, the larger one-sided value at each node
+  std::vector<double> node_bend_moment; ///< N m, EI kappa (EI: the mean of the node's elements)
+  Eigen::Matrix<double, 6, 1> end_force;  ///< force on End A, on End B (N), no end inertia
+  Eigen::VectorXd static_positions;       ///< 3 n, the static equilibrium (TDP reference)
+  /// The static solve (the statics JSON and the console).
+  int static_stages{0}, static_iterations{0}, grounded_nodes{0};
+  double static_residual{0.0}, largest_fold{0.0}, most_compressive_mean{0.0};
+  std::string static_seed;
+};
+
+/// What the bending cables' dynamics did over a run: adaptive subdivision (spec "Adaptive step
+/// subdivision") and the tensile audit's worst event in warn mode.
+struct HermiteRunStats {
+  long subdivided_intervals{0};
+  int largest_subdivision{1};
+  long factorisations{0};
+  int tensile_line{0};  ///< deck id of the line of the worst event (0: none)
+  dynamics::TensileEvent worst_tensile;
 };
 
 struct PointResult {
@@ -108,6 +138,10 @@ class Model {
   double time() const noexcept { return time_; }
   const ModelSpec& spec() const noexcept { return spec_; }
   const std::vector<LineResult>& lines() const noexcept { return line_results_; }
+  /// The bending cables (EI > 0), beside the EI = 0 lines of lines(); model/hermite_lines.cpp.
+  const std::vector<HermiteLineResult>& hermite_lines() const noexcept { return hermite_results_; }
+  int hermite_line_index(int id) const;
+  HermiteRunStats hermite_stats() const;
   const std::vector<PointResult>& points() const noexcept { return point_results_; }
   const std::vector<BodyResult>& bodies() const noexcept { return body_results_; }
   /// The coupled load of a held (Fixed/Coupled/Vessel/Body) point or of a prescribed body at
@@ -148,6 +182,7 @@ class Model {
 
  private:
   struct LineRuntime;
+  struct HermiteRuntime;
   struct FreePoint;
   struct SystemState;
   dynamics::EndMotions end_motions(const LineRuntime& line, double t) const;
@@ -155,6 +190,13 @@ class Model {
   void refresh_results();
   // model/coupled_loads.cpp: the load on the points in `points` (indices) about `reference`.
   CoupledLoad coupled_load_of(const std::vector<int>& points, const Eigen::Vector3d& reference, bool with_rotation);
+  // model/hermite_lines.cpp: build, statics, dynamics (a trial step, then a commit), results.
+  void build_hermite_lines();
+  void solve_hermite_statics();
+  void start_hermite_dynamics();
+  void step_hermite_lines(double t, double dt);
+  void commit_hermite_lines();
+  void refresh_hermite_results();
   // model/line_system_statics.cpp
   void solve_free_point_statics();
   // model/line_system_dynamics.cpp
@@ -170,6 +212,8 @@ class Model {
   PrescribedMotion motion_;
   std::vector<std::unique_ptr<LineRuntime>> lines_;
   std::vector<LineResult> line_results_;
+  std::vector<std::unique_ptr<HermiteRuntime>> hermite_;
+  std::vector<HermiteLineResult> hermite_results_;
   std::vector<PointResult> point_results_;
   std::vector<BodyResult> body_results_;
   std::vector<int> body_of_point_;  // point index -> index into spec_.bodies, or -1

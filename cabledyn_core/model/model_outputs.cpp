@@ -1,5 +1,6 @@
 #include "cabledyn_core/model/model_outputs.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -10,8 +11,90 @@
 namespace cabledyn::model {
 namespace {
 
-std::span<const double> positions_of(const LineResult& line) {
-  return {line.state->q.data(), static_cast<std::size_t>(line.state->q.size())};
+// One line as the channels see it, EI = 0 or bending cable: node centreline values (3 per
+// node), end forces, element tensions, and for a bending cable its exact nodal tangents,
+// curvature and bending moment.
+struct LineView {
+  int id{0};
+  int nodes{0};
+  const Eigen::VectorXd* q{nullptr};  // 3 n positions
+  const Eigen::VectorXd* v{nullptr};
+  const Eigen::VectorXd* a{nullptr};
+  const Eigen::VectorXd* static_q{nullptr};
+  const std::vector<double>* element_tension{nullptr};
+  Eigen::Matrix<double, 6, 1> end_force{Eigen::Matrix<double, 6, 1>::Zero()};
+  const HermiteLineResult* hermite{nullptr};
+  const LineResult* tension_line{nullptr};
+
+  std::span<const double> positions() const { return {q->data(), static_cast<std::size_t>(q->size())}; }
+  io::TangentAngles angles(int node) const {
+    // A bending cable carries its tangent m_i exactly; an EI = 0 line takes it from the nodes.
+    if (hermite) return io::tangent_angles(hermite->state->q.segment<3>(6 * node + 3));
+    return io::node_tangent_angles(positions(), node);
+  }
+  std::vector<double> curvature() const {
+    return hermite ? hermite->node_curvature : io::node_curvatures(positions());
+  }
+  double curvature_at(int node) const {
+    return hermite ? hermite->node_curvature[node] : io::node_curvatures(positions())[node];
+  }
+  double bend_moment_at(int node) const { return hermite ? hermite->node_bend_moment[node] : 0.0; }
+  std::vector<double> bend_moment() const {
+    return hermite ? hermite->node_bend_moment : std::vector<double>(nodes, 0.0);
+  }
+  // Ten<L>N<J>: the line-end force at the ends; inside, the mean of the two neighbouring element
+  // tensions (length-weighted on a bending cable).
+  double node_tension(int node) const {
+    if (node == 0) return end_force.head<3>().norm();
+    if (node == nodes - 1) return end_force.tail<3>().norm();
+    const std::vector<double>& t = *element_tension;
+    if (!hermite) return 0.5 * (t[node - 1] + t[node]);
+    const auto& elements = hermite->line->elements();
+    const double l0 = elements[node - 1].params.unstretched_length, l1 = elements[node].params.unstretched_length;
+    return (l0 * t[node - 1] + l1 * t[node]) / (l0 + l1);
+  }
+  std::vector<double> node_tensions() const {
+    std::vector<double> out(nodes);
+    for (int i = 0; i < nodes; ++i) out[i] = node_tension(i);
+    return out;
+  }
+};
+
+LineView view_of(const LineResult& line) {
+  LineView view;
+  view.id = line.id;
+  view.nodes = line.line->node_count();
+  view.q = &line.state->q;
+  view.v = &line.state->v;
+  view.a = &line.state->a;
+  view.static_q = &line.static_positions;
+  view.element_tension = &line.element_tension;
+  view.end_force = line.end_force;
+  view.tension_line = &line;
+  return view;
+}
+
+LineView view_of(const HermiteLineResult& line) {
+  LineView view;
+  view.id = line.id;
+  view.nodes = line.line->node_count();
+  view.q = &line.positions;
+  view.v = &line.velocities;
+  view.a = &line.accelerations;
+  view.static_q = &line.static_positions;
+  view.element_tension = &line.element_tension;
+  view.end_force = line.end_force;
+  view.hermite = &line;
+  return view;
+}
+
+// Every line of the model in deck order of kind: the EI = 0 lines, then the bending cables.
+std::vector<LineView> all_lines(const Model& model) {
+  std::vector<LineView> views;
+  for (const LineResult& line : model.lines()) views.push_back(view_of(line));
+  for (const HermiteLineResult& line : model.hermite_lines()) views.push_back(view_of(line));
+  std::stable_sort(views.begin(), views.end(), [](const LineView& a, const LineView& b) { return a.id < b.id; });
+  return views;
 }
 
 int axis(io::Component component) {
@@ -24,12 +107,13 @@ int axis(io::Component component) {
   return 0;
 }
 
-const LineResult& line_of(const Model& model, const io::ChannelSpec& channel) {
+LineView line_of(const Model& model, const io::ChannelSpec& channel) {
   const int index = model.line_index(channel.object_id);
-  if (index < 0)
-    throw InputError("deck line " + std::to_string(channel.deck_line), "OUTPUTS channel \"" + channel.token + "\"",
-                     "names a line that does not exist");
-  return model.lines()[index];
+  if (index >= 0) return view_of(model.lines()[index]);
+  const int cable = model.hermite_line_index(channel.object_id);
+  if (cable >= 0) return view_of(model.hermite_lines()[cable]);
+  throw InputError("deck line " + std::to_string(channel.deck_line), "OUTPUTS channel \"" + channel.token + "\"",
+                   "names a line that does not exist");
 }
 
 constexpr double kGroundedClearance = 1e-6;  // m: a node this close to the bed is grounded
@@ -51,8 +135,8 @@ std::vector<double> clearances(const Model& model, const Eigen::VectorXd& q) {
 }
 
 // The end that is grounded at t = 0 (the static state); the other is the suspended end.
-int suspended_end_of(const Model& model, const LineResult& line, const io::ChannelSpec& channel) {
-  const std::vector<double> clearance = clearances(model, line.static_positions);
+int suspended_end_of(const Model& model, const LineView& line, const io::ChannelSpec& channel) {
+  const std::vector<double> clearance = clearances(model, *line.static_q);
   const bool a = clearance.front() <= kGroundedClearance, b = clearance.back() <= kGroundedClearance;
   if (!model.spec().environment.has_seabed() || a == b)
     throw InputError("deck line " + std::to_string(channel.deck_line), "OUTPUTS channel \"" + channel.token + "\"",
@@ -60,7 +144,7 @@ int suspended_end_of(const Model& model, const LineResult& line, const io::Chann
   return a ? static_cast<int>(clearance.size()) - 1 : 0;
 }
 
-Touchdown touchdown(const Model& model, const LineResult& line, const Eigen::VectorXd& q, int suspended) {
+Touchdown touchdown(const Model& model, const Eigen::VectorXd& q, int suspended) {
   const std::vector<double> clearance = clearances(model, q);
   const int n = static_cast<int>(clearance.size());
   const int step = suspended == 0 ? 1 : -1;
@@ -82,21 +166,20 @@ Touchdown touchdown(const Model& model, const LineResult& line, const Eigen::Vec
   const double f = (clearance[previous] - kGroundedClearance) / (clearance[previous] - clearance[grounded]);
   out.position = (1.0 - f) * q.segment<3>(3 * previous) + f * q.segment<3>(3 * grounded);
   out.arc_length = (1.0 - f) * arc[previous] + f * arc[grounded];
-  (void)line;
   return out;
 }
 
-double touchdown_value(const Model& model, const io::ChannelSpec& channel, const LineResult& line) {
+double touchdown_value(const Model& model, const io::ChannelSpec& channel, const LineView& line) {
   const int suspended = suspended_end_of(model, line, channel);
-  const Touchdown now = touchdown(model, line, line.state->q, suspended);
-  const Eigen::Vector3d end = line.state->q.segment<3>(3 * suspended);
+  const Touchdown now = touchdown(model, *line.q, suspended);
+  const Eigen::Vector3d end = line.q->segment<3>(3 * suspended);
   switch (channel.kind) {
     case io::ChannelKind::kTouchdownArcLength: return now.arc_length;
     case io::ChannelKind::kTouchdownPosition: return now.position[axis(channel.component)];
     case io::ChannelKind::kTouchdownLayback: return std::hypot(end.x() - now.position.x(), end.y() - now.position.y());
     case io::ChannelKind::kTouchdownExcursion: {
-      const Touchdown initial = touchdown(model, line, line.static_positions, suspended);
-      const Eigen::Vector3d initial_end = line.static_positions.segment<3>(3 * suspended);
+      const Touchdown initial = touchdown(model, *line.static_q, suspended);
+      const Eigen::Vector3d initial_end = line.static_q->segment<3>(3 * suspended);
       Eigen::Vector2d direction(initial_end.x() - initial.position.x(), initial_end.y() - initial.position.y());
       if (direction.norm() == 0.0) return 0.0;
       direction.normalize();
@@ -138,6 +221,8 @@ io::OutputCatalog output_catalog(const Model& model) {
   io::OutputCatalog catalog;
   for (const LineResult& line : model.lines())
     catalog.lines.push_back({line.id, line.line->node_count(), false});
+  for (const HermiteLineResult& line : model.hermite_lines())
+    catalog.lines.push_back({line.id, line.line->node_count(), true});
   for (const PointResult& point : model.points()) catalog.point_ids.push_back(point.id);
   for (const BodyResult& body : model.bodies()) catalog.body_ids.push_back(body.id);
   catalog.has_seabed = model.spec().environment.has_seabed();
@@ -152,15 +237,9 @@ void require_evaluable(std::span<const io::ChannelSpec> channels) {
   }
 }
 
-std::vector<double> node_tensions(const LineResult& line) {
-  const int nodes = line.line->node_count();
-  std::vector<double> tension(nodes);
-  tension.front() = line.end_force.head<3>().norm();
-  tension.back() = line.end_force.tail<3>().norm();
-  for (int i = 1; i + 1 < nodes; ++i)
-    tension[i] = 0.5 * (line.element_tension[i - 1] + line.element_tension[i]);
-  return tension;
-}
+std::vector<double> node_tensions(const LineResult& line) { return view_of(line).node_tensions(); }
+
+std::vector<double> node_tensions(const HermiteLineResult& line) { return view_of(line).node_tensions(); }
 
 double channel_value(const Model& model, const io::ChannelSpec& channel) {
   using io::ChannelKind;
@@ -171,36 +250,25 @@ double channel_value(const Model& model, const io::ChannelSpec& channel) {
     case ChannelKind::kFairDeclination:
     case ChannelKind::kAnchorInclination:
     case ChannelKind::kAnchorDeclination: {
-      const LineResult& line = line_of(model, channel);
+      const LineView line = line_of(model, channel);
       const bool at_a = channel.kind == ChannelKind::kFairInclination ||
                         channel.kind == ChannelKind::kFairDeclination;
-      const io::TangentAngles angles =
-          io::node_tangent_angles(positions_of(line), at_a ? 0 : line.line->node_count() - 1);
+      const io::TangentAngles angles = line.angles(at_a ? 0 : line.nodes - 1);
       const bool inclination = channel.kind == ChannelKind::kFairInclination ||
                                channel.kind == ChannelKind::kAnchorInclination;
       return inclination ? angles.inclination : angles.declination;
     }
-    case ChannelKind::kNodeTension: {
-      const LineResult& line = line_of(model, channel);
-      const int node = *channel.node - 1;
-      const int nodes = line.line->node_count();
-      if (node == 0) return line.end_force.head<3>().norm();
-      if (node == nodes - 1) return line.end_force.tail<3>().norm();
-      return 0.5 * (line.element_tension[node - 1] + line.element_tension[node]);
-    }
-    case ChannelKind::kNodeCurvature:
-      return io::node_curvatures(positions_of(line_of(model, channel)))[*channel.node - 1];
-    case ChannelKind::kNodeBendMoment: return 0.0;  // EI = 0 lines carry no bending moment
+    case ChannelKind::kNodeTension: return line_of(model, channel).node_tension(*channel.node - 1);
+    case ChannelKind::kNodeCurvature: return line_of(model, channel).curvature_at(*channel.node - 1);
+    case ChannelKind::kNodeBendMoment: return line_of(model, channel).bend_moment_at(*channel.node - 1);
     case ChannelKind::kNodePosition:
-      return line_of(model, channel).state->q[3 * (*channel.node - 1) + axis(channel.component)];
+      return (*line_of(model, channel).q)[3 * (*channel.node - 1) + axis(channel.component)];
     case ChannelKind::kNodeVelocity:
-      return line_of(model, channel).state->v[3 * (*channel.node - 1) + axis(channel.component)];
+      return (*line_of(model, channel).v)[3 * (*channel.node - 1) + axis(channel.component)];
     case ChannelKind::kNodeAcceleration:
-      return line_of(model, channel).state->a[3 * (*channel.node - 1) + axis(channel.component)];
-    case ChannelKind::kNodeDeclination:
-      return io::node_tangent_angles(positions_of(line_of(model, channel)), *channel.node - 1).declination;
-    case ChannelKind::kNodeAzimuth:
-      return io::node_tangent_angles(positions_of(line_of(model, channel)), *channel.node - 1).azimuth;
+      return (*line_of(model, channel).a)[3 * (*channel.node - 1) + axis(channel.component)];
+    case ChannelKind::kNodeDeclination: return line_of(model, channel).angles(*channel.node - 1).declination;
+    case ChannelKind::kNodeAzimuth: return line_of(model, channel).angles(*channel.node - 1).azimuth;
     case ChannelKind::kPointPosition:
     case ChannelKind::kPointForce:
     case ChannelKind::kPointHorizontalForce: {
@@ -237,17 +305,17 @@ void channel_values(const Model& model, std::span<const io::ChannelSpec> channel
 
 std::vector<io::StaticProfileLine> static_profile(const Model& model) {
   std::vector<io::StaticProfileLine> profile;
-  for (const LineResult& line : model.lines()) {
+  for (const LineView& line : all_lines(model)) {
     io::StaticProfileLine row;
     row.line_id = line.id;
-    const std::span<const double> positions = positions_of(line);
+    const std::span<const double> positions = line.positions();
     row.positions.assign(positions.begin(), positions.end());
     row.arc_length = io::deformed_arc_lengths(positions);
-    row.tension = node_tensions(line);
-    row.curvature = io::node_curvatures(positions);
-    row.bend_moment.assign(line.line->node_count(), 0.0);
-    for (int i = 0; i < line.line->node_count(); ++i) {
-      const io::TangentAngles angles = io::node_tangent_angles(positions, i);
+    row.tension = line.node_tensions();
+    row.curvature = line.curvature();
+    row.bend_moment = line.bend_moment();
+    for (int i = 0; i < line.nodes; ++i) {
+      const io::TangentAngles angles = line.angles(i);
       row.declination.push_back(angles.declination);
       row.azimuth.push_back(angles.azimuth);
     }
@@ -259,11 +327,11 @@ std::vector<io::StaticProfileLine> static_profile(const Model& model) {
 io::StaticsReport statics_report(const Model& model) {
   io::StaticsReport report;
   const env::Environment& environment = model.spec().environment;
-  for (const LineResult& line : model.lines()) {
+  for (const LineView& line : all_lines(model)) {
     io::StaticsLine out;
     out.id = line.id;
-    const int n = line.line->node_count();
-    const Eigen::VectorXd& q = line.state->q;
+    const int n = line.nodes;
+    const Eigen::VectorXd& q = *line.q;
     for (int k = 0; k < 3; ++k) {
       out.end_a.position[k] = q[k];
       out.end_b.position[k] = q[3 * (n - 1) + k];
@@ -273,11 +341,11 @@ io::StaticsReport statics_report(const Model& model) {
     out.end_a.tension = line.end_force.head<3>().norm();
     out.end_b.tension = line.end_force.tail<3>().norm();
     out.nodes.assign(q.data(), q.data() + q.size());
-    out.node_tension = node_tensions(line);
+    out.node_tension = line.node_tensions();
     if (environment.has_seabed()) {
       std::vector<double> floor(n);
       for (int i = 0; i < n; ++i) floor[i] = environment.floor_at(q[3 * i], q[3 * i + 1]).z;
-      out.seabed_length = io::seabed_length(positions_of(line), floor);
+      out.seabed_length = io::seabed_length(line.positions(), floor);
     }
     report.lines.push_back(std::move(out));
   }

@@ -30,6 +30,9 @@ void channel_values(const Model& model, std::span<const io::ChannelSpec> channel
 /// Node tensions of a line as Ten<L>N<J>: interior nodes the mean of the two neighbouring
 /// element tensions, end nodes the line-end force magnitude.
 std::vector<double> node_tensions(const LineResult& line);
+/// The same for a bending cable: interior nodes the length-weighted mean of the two
+/// neighbouring element-mean axial forces.
+std::vector<double> node_tensions(const HermiteLineResult& line);
 
 /// The static profile rows of every line (static.out).
 std::vector<io::StaticProfileLine> static_profile(const Model& model);

@@ -26,6 +26,19 @@ struct Model::LineRuntime {
   double end_stiffness_dt{0.0};
 };
 
+/// A bending cable: its mesh, stepper and committed/trial states. Its ends are held points.
+struct Model::HermiteRuntime {
+  HermiteLineSpec spec;
+  int point_a{-1}, point_b{-1};  // indices into spec_.points
+  std::unique_ptr<line::HermiteLine> line;
+  std::unique_ptr<dynamics::HermiteLineStepper> stepper;
+  dynamics::HermiteLineState committed;
+  dynamics::HermiteLineState trial;
+  Eigen::Matrix<double, 6, 1> end_force{Eigen::Matrix<double, 6, 1>::Zero()};  // of committed
+  Eigen::Matrix<double, 6, 1> trial_end_force{Eigen::Matrix<double, 6, 1>::Zero()};
+  bool dynamic{false};  // start_dynamics() ran: end forces come from the stepper
+};
+
 /// A Free or Connect point: its parameters and its committed state (position, velocity,
 /// acceleration), and the line ends attached to it.
 struct Model::FreePoint {

@@ -10,9 +10,11 @@
 
 #include <Eigen/Core>
 
+#include "cabledyn_core/dynamics/hermite_line_stepper.hpp"
 #include "cabledyn_core/dynamics/tension_line_stepper.hpp"
 #include "cabledyn_core/env/current.hpp"
 #include "cabledyn_core/env/environment.hpp"
+#include "cabledyn_core/line/hermite_line.hpp"
 #include "cabledyn_core/line/tension_line.hpp"
 #include "cabledyn_core/object/point.hpp"
 #include "cabledyn_core/object/rigid_motion.hpp"
@@ -56,6 +58,28 @@ struct LineSpec {
   int deck_line{0};
 };
 
+/// A bending cable (every section's line type has EI > 0): a cubic-Hermite line held at both
+/// ends by held points (Fixed, Coupled, Vessel, Body<N>), both ends pinned
+/// (docs/theory_hermite_cable.md, "The model route").
+struct HermiteLineSpec {
+  int id{0};
+  int end_a_point{0};  ///< point id at End A (fairlead/top)
+  int end_b_point{0};  ///< point id at End B (anchor)
+  std::vector<line::HermiteSection> sections;
+  bool write_positions{false};  ///< Outputs flag p
+  bool write_tensions{false};   ///< Outputs flag t
+  int deck_line{0};
+};
+
+/// The finite-EI options every bending cable of the model shares (docs/options.md).
+struct HermiteSettings {
+  line::HermiteQuadrature quadrature;  ///< axial/bending_quadrature_order
+  bool force_blend{true};              ///< alpha_force_blend
+  int max_substeps{1024};              ///< recovery_max_substeps
+  dynamics::TensileSafety tensile_safety{dynamics::TensileSafety::kOff};
+  double tensile_strain_tolerance{2e-6};
+};
+
 /// Prescribed motion of one point at one time of the dtM grid.
 struct MotionSample {
   double time{0.0};
@@ -77,7 +101,9 @@ struct ModelSpec {
   /// Shared because one immutable sea is read by every line.
   std::shared_ptr<const env::FluidField> sea;
   std::vector<PointSpec> points;
-  std::vector<LineSpec> lines;
+  std::vector<LineSpec> lines;          ///< EI = 0 lines
+  std::vector<HermiteLineSpec> hermite_lines;  ///< bending cables (EI > 0)
+  HermiteSettings hermite;
   double rho_inf{0.4};
   dynamics::NewtonSettings newton;
   ClockSpec clock;

@@ -87,6 +87,20 @@ if(EXISTS "${SHARED_DECKS}")
   cabledyn_driver_test(driver.check_accepts_a_deck_needing_later_features "${SHARED_DECKS}" 0
     ARGS check rigid6_buoy.dat
     STDOUT "note: deck line [0-9]+: BODIES is not supported yet|is a valid deck")
+  # The Gulf of Mexico lazy-wave cable (1024 Hermite elements, about 3 s): the figures are
+  # checked against OrcaFlex to 1 % in tests/unit/model/hermite_deck_test.cpp; here the driver's
+  # route, files and console (regression guard: the printed digits of this build, which equal the
+  # original's printed 9.32017E+003 N and 9.6834389E-002 1/m).
+  cabledyn_driver_test(driver.gomex80_power_cable_statics "${SHARED_DECKS}" 0
+    ARGS lozon_gomex80_power_cable.dat ${RUN_DIR}/gomex80
+    STDERR "finite-EI: 1\\]|Line 1 fairlead effective tension:  9.32017E\\+003 N|finite-EI statics: [0-9]+ continuation stage"
+    FILE ${RUN_DIR}/gomex80.out
+    FILE_MATCH "static IC; converged=T|Curv1N383\tBendMom1N383|\t 9.3201701E\\+003\t.*\t 9.6834389E-002\t")
+  cabledyn_driver_test(driver.gomex80_power_cable_heave_runs "${SHARED_DECKS}" 0
+    ARGS lozon_gomex80_power_cable_motion.dat ${RUN_DIR}/gomex80_heave
+    STDOUT "Dynamic simulation: 720 step|Finite-EI recovery: [0-9]+ interval\\(s\\) subdivided, largest subdivision [0-9]+|Tensile monitor:|converged run written to"
+    FILE ${RUN_DIR}/gomex80_heave.out
+    FILE_MATCH "finite-EI dynamic; production cubic-Hermite route|\n  3.6000000000000000E\\+001\t")
   cabledyn_driver_test(driver.statics_json_reports_the_quickstart_line "${SHARED_DECKS}" 0
     ARGS statics chain_catenary_shallow_30m.dat --json
     STDOUT "\"schema\": *\"cabledyn-statics-v1\"|\"lines\"|\"tension\": *149549\\.2")

@@ -1,0 +1,217 @@
+// The model's bending cables (EI > 0): cubic-Hermite lines held at both ends by held points
+// (Fixed, Coupled, Vessel, Body<N>), beside the EI = 0 lines. Statics through
+// statics/hermite_cable_statics (pinned ends, still water), dynamics through
+// dynamics/hermite_line_stepper, stepped into a trial state and committed with every other
+// line (model.cpp: all commit or none). docs/theory_hermite_cable.md, "The model route".
+#include <algorithm>
+#include <cmath>
+
+#include "cabledyn_core/base/errors.hpp"
+#include "cabledyn_core/model/model.hpp"
+#include "cabledyn_core/model/model_runtime.hpp"
+#include "cabledyn_core/statics/hermite_cable_statics.hpp"
+
+namespace cabledyn::model {
+namespace {
+
+std::string cable_name(int id) { return "line " + std::to_string(id); }
+
+// The dynamics always see a fluid: still water when the deck has no sea, so that drag, fluid
+// inertia and added mass act (a null fluid would switch them off).
+const env::StillWater kStillWater;
+
+void zero_state(dynamics::HermiteLineState& state, int n) {
+  state.q = Eigen::VectorXd::Zero(n);
+  state.v = Eigen::VectorXd::Zero(n);
+  state.a = Eigen::VectorXd::Zero(n);
+  state.force = Eigen::VectorXd::Zero(n);
+}
+
+// Node centreline values (3 per node) of a 6-per-node Hermite vector.
+void node_positions(const Eigen::VectorXd& x, Eigen::VectorXd& out) {
+  const Eigen::Index nodes = x.size() / 6;
+  out.resize(3 * nodes);
+  for (Eigen::Index i = 0; i < nodes; ++i) out.segment<3>(3 * i) = x.segment<3>(6 * i);
+}
+
+}  // namespace
+
+int Model::hermite_line_index(int id) const {
+  for (std::size_t k = 0; k < spec_.hermite_lines.size(); ++k)
+    if (spec_.hermite_lines[k].id == id) return static_cast<int>(k);
+  return -1;
+}
+
+void Model::build_hermite_lines() {
+  const dynamics::GeneralisedAlpha scheme = dynamics::GeneralisedAlpha::from_rho_inf(spec_.rho_inf);
+  dynamics::HermiteStepperSettings settings;
+  settings.newton = spec_.newton;
+  settings.force_blend = spec_.hermite.force_blend;
+  settings.max_substeps = spec_.hermite.max_substeps;
+  settings.tensile_safety = spec_.hermite.tensile_safety;
+  settings.tensile_strain_tolerance = spec_.hermite.tensile_strain_tolerance;
+  const env::FluidField* fluid = spec_.sea ? spec_.sea.get() : (spec_.current ? &*spec_.current : nullptr);
+  if (!fluid) fluid = &kStillWater;
+  for (const HermiteLineSpec& cable : spec_.hermite_lines) {
+    const std::string name = cable_name(cable.id);
+    if (line_index(cable.id) >= 0)
+      throw InputError(name, "id", "is used by an EI = 0 line and a finite-EI line", std::to_string(cable.id));
+    auto runtime = std::make_unique<HermiteRuntime>();
+    runtime->spec = cable;
+    runtime->point_a = point_index(cable.end_a_point);
+    runtime->point_b = point_index(cable.end_b_point);
+    if (runtime->point_a < 0)
+      throw InputError(name, "End A", "refers to a point that does not exist", std::to_string(cable.end_a_point));
+    if (runtime->point_b < 0)
+      throw InputError(name, "End B", "refers to a point that does not exist", std::to_string(cable.end_b_point));
+    if (runtime->point_a == runtime->point_b)
+      throw InputError(name, "ends", "must be two different points", std::to_string(cable.end_a_point));
+    for (const int end : {runtime->point_a, runtime->point_b})
+      if (spec_.points[end].kind == PointKind::kFree)
+        throw InputError(name, end == runtime->point_a ? "End A" : "End B",
+                         "a finite-EI line must end on a held point (Fixed, Coupled, Vessel or Body); a "
+                         "Free/Connect end is not supported yet",
+                         std::to_string(spec_.points[end].id));
+    runtime->line = std::make_unique<line::HermiteLine>(name, cable.sections, spec_.environment,
+                                                        spec_.hermite.quadrature);
+    runtime->stepper = std::make_unique<dynamics::HermiteLineStepper>(*runtime->line, scheme, settings, fluid);
+    zero_state(runtime->committed, runtime->line->dof_count());
+    zero_state(runtime->trial, runtime->line->dof_count());
+    HermiteLineResult result;
+    result.id = cable.id;
+    result.line = runtime->line.get();
+    result.state = &runtime->committed;
+    hermite_.push_back(std::move(runtime));
+    hermite_results_.push_back(std::move(result));
+  }
+}
+
+void Model::solve_hermite_statics() {
+  statics::HermiteCableStaticsSettings settings;
+  settings.dynamic_tolerance = spec_.newton.relative_tolerance;
+  for (std::size_t k = 0; k < hermite_.size(); ++k) {
+    HermiteRuntime& runtime = *hermite_[k];
+    const std::string name = cable_name(runtime.spec.id);
+    const dynamics::EndMotion a = point_motion(runtime.point_a, 0.0), b = point_motion(runtime.point_b, 0.0);
+    if (a.position.z() < b.position.z())
+      throw InputError(name, "End A", "fairlead (NodeA) must not be below End B anchor (NodeB)",
+                       format_value(a.position.z()));
+    const statics::HermiteCableStatics result =
+        statics::solve_hermite_cable_statics(*runtime.line, a.position, b.position, settings, messages_);
+    // The spec's tensile audit of the accepted state (tensile_safety): error mode rejects a
+    // compressed static state by name, warn mode reports it.
+    if (spec_.hermite.tensile_safety != dynamics::TensileSafety::kOff) {
+      const line::HermiteLine::TensileAudit audit =
+          runtime.line->tensile_audit(result.q, spec_.hermite.tensile_strain_tolerance);
+      if (audit.compressed) {
+        const std::string text = "element " + std::to_string(audit.centre_element + 1) +
+                                 " three-element mean axial force " + format_value(audit.mean_force) +
+                                 " N is below the tensile_strain_tolerance threshold " +
+                                 format_value(audit.threshold) + " N";
+        if (spec_.hermite.tensile_safety == dynamics::TensileSafety::kError)
+          throw AdmissibilityError(name, "static tensile audit", text + " (tensile_safety True)");
+        if (messages_) messages_->warning(name + ": static tensile audit: " + text);
+      }
+    }
+    runtime.committed.q = result.q;
+    runtime.committed.v.setZero();
+    runtime.committed.a.setZero();
+    runtime.committed.force.setZero();
+    runtime.end_force << result.end_a_force, result.end_b_force;
+    runtime.dynamic = false;
+    HermiteLineResult& out = hermite_results_[k];
+    node_positions(result.q, out.static_positions);
+    out.static_stages = result.stages;
+    out.static_iterations = result.iterations;
+    out.grounded_nodes = result.grounded_nodes;
+    out.static_residual = result.residual_norm;
+    out.largest_fold = result.largest_fold;
+    out.most_compressive_mean = result.most_compressive_mean;
+    out.static_seed = result.seed;
+    if (messages_)
+      messages_->info(name + ": finite-EI static equilibrium from the " + result.seed + " seed (" +
+                      std::to_string(result.stages) + " continuation stages, " + std::to_string(result.iterations) +
+                      " iterations, residual " + format_value(result.residual_norm) + ")");
+  }
+}
+
+void Model::start_hermite_dynamics() {
+  for (auto& runtime : hermite_) {
+    runtime->stepper->initialize(runtime->committed,
+                                 {point_motion(runtime->point_a, time_), point_motion(runtime->point_b, time_)}, time_);
+    runtime->end_force = runtime->stepper->end_forces(runtime->committed);
+    runtime->dynamic = true;
+  }
+}
+
+void Model::step_hermite_lines(double t, double dt) {
+  for (auto& runtime : hermite_) {
+    runtime->trial.q = runtime->committed.q;
+    runtime->trial.v = runtime->committed.v;
+    runtime->trial.a = runtime->committed.a;
+    runtime->trial.force = runtime->committed.force;
+    const dynamics::EndMotions start{point_motion(runtime->point_a, t), point_motion(runtime->point_b, t)};
+    const dynamics::EndMotions next{point_motion(runtime->point_a, t + dt), point_motion(runtime->point_b, t + dt)};
+    const dynamics::HermiteAdvanceReport report = runtime->stepper->advance(runtime->trial, t, dt, start, next);
+    last_iterations_ += report.iterations;
+    last_max_iterations_ = std::max(last_max_iterations_, report.iterations);
+    // Nothing is committed yet: a failed cable stops the step before any line commits.
+    if (!report.converged)
+      throw ConvergenceError(cable_name(runtime->spec.id) + " at t = " + format_value(t + dt), "dynamic step",
+                             "did not converge even with " + std::to_string(report.substeps) +
+                                 " substeps (recovery_max_substeps); residual",
+                             format_value(report.residual_norm));
+    runtime->trial_end_force = runtime->stepper->end_forces(runtime->trial);
+  }
+}
+
+void Model::commit_hermite_lines() {
+  for (auto& runtime : hermite_) {
+    std::swap(runtime->committed, runtime->trial);
+    runtime->end_force = runtime->trial_end_force;
+  }
+}
+
+void Model::refresh_hermite_results() {
+  for (std::size_t k = 0; k < hermite_.size(); ++k) {
+    HermiteRuntime& runtime = *hermite_[k];
+    HermiteLineResult& out = hermite_results_[k];
+    const line::HermiteLine& line = *runtime.line;
+    out.state = &runtime.committed;
+    node_positions(runtime.committed.q, out.positions);
+    node_positions(runtime.committed.v, out.velocities);
+    node_positions(runtime.committed.a, out.accelerations);
+    out.end_force = runtime.end_force;
+    out.element_tension = line.element_mean_axial_force(runtime.committed.q);
+    out.node_curvature = line.node_curvature(runtime.committed.q);
+    const auto& elements = line.elements();
+    const int nodes = line.node_count();
+    out.node_bend_moment.resize(nodes);
+    for (int i = 0; i < nodes; ++i) {
+      const double left = i > 0 ? elements[i - 1].params.bending_stiffness : elements[i].params.bending_stiffness;
+      const double right = i < line.element_count() ? elements[i].params.bending_stiffness : left;
+      out.node_bend_moment[i] = 0.5 * (left + right) * out.node_curvature[i];
+    }
+    point_results_[runtime.point_a].force += out.end_force.head<3>();
+    point_results_[runtime.point_b].force += out.end_force.tail<3>();
+  }
+}
+
+HermiteRunStats Model::hermite_stats() const {
+  HermiteRunStats stats;
+  for (const auto& runtime : hermite_) {
+    const dynamics::HermiteLineStepper& stepper = *runtime->stepper;
+    stats.subdivided_intervals += stepper.subdivided_intervals();
+    stats.largest_subdivision = std::max(stats.largest_subdivision, stepper.largest_subdivision());
+    stats.factorisations += stepper.factorisations();
+    const dynamics::TensileEvent& event = stepper.worst_tensile_event();
+    if (event.occurred && (!stats.worst_tensile.occurred ||
+                           event.mean_force - event.threshold < stats.worst_tensile.mean_force - stats.worst_tensile.threshold)) {
+      stats.worst_tensile = event;
+      stats.tensile_line = runtime->spec.id;
+    }
+  }
+  return stats;
+}
+
+}  // namespace cabledyn::model

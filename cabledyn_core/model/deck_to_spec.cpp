@@ -389,6 +389,7 @@ ModelSpec deck_to_spec(const deck::Deck& deck, std::vector<MotionSample> motion)
   spec.hermite.max_substeps = o.recovery_max_substeps.value;
   spec.hermite.tensile_safety = tensile_safety(o.tensile_safety.value);
   spec.hermite.tensile_strain_tolerance = o.tensile_strain_tolerance.value;
+  spec.hermite.max_strain = o.max_strain.value;
   // A current from a WaterKin file reaches the statics too; the Hermite statics in a current
   // is not built (the option rows are refused by unsupported_features).
   if (spec.current && !spec.hermite_lines.empty())

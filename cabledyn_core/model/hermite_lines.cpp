@@ -98,6 +98,21 @@ void Model::solve_hermite_statics() {
                        format_value(a.position.z()));
     const statics::HermiteCableStatics result =
         statics::solve_hermite_cable_statics(*runtime.line, a.position, b.position, settings, messages_);
+    // A line too short for its span hangs as a bar stretched far beyond any cable's strain:
+    // refused by name rather than handed to the dynamics (maxStrain, 0 disables).
+    if (spec_.hermite.max_strain > 0.0) {
+      const std::vector<double> force = runtime.line->element_mean_axial_force(result.q);
+      for (std::size_t e = 0; e < force.size(); ++e) {
+        const double strain = force[e] / runtime.line->elements()[e].params.axial_stiffness;
+        if (strain > spec_.hermite.max_strain)
+          throw AdmissibilityError(name, "static strain of element " + std::to_string(e + 1),
+                                   "exceeds maxStrain " + format_value(spec_.hermite.max_strain) +
+                                       ": the line (unstretched " + format_value(runtime.line->unstretched_length()) +
+                                       " m) is too short for its span (chord " +
+                                       format_value((b.position - a.position).norm()) + " m)",
+                                   format_value(strain));
+      }
+    }
     // The spec's tensile audit of the accepted state (tensile_safety): error mode rejects a
     // compressed static state by name, warn mode reports it.
     if (spec_.hermite.tensile_safety != dynamics::TensileSafety::kOff) {

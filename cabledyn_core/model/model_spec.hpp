@@ -78,6 +78,9 @@ struct HermiteSettings {
   int max_substeps{1024};              ///< recovery_max_substeps
   dynamics::TensileSafety tensile_safety{dynamics::TensileSafety::kOff};
   double tensile_strain_tolerance{2e-6};
+  /// maxStrain: a static state with an element-mean strain above it (a line too short for its
+  /// span) is refused by name; 0 disables.
+  double max_strain{0.5};
 };
 
 /// Prescribed motion of one point at one time of the dtM grid.

@@ -185,6 +185,80 @@ std::string refusal(const std::filesystem::path& path) {
   return "(accepted)";
 }
 
+// The gomex80 deck on the heave deck's 64-element mesh (its own statics in a fraction of a second).
+std::vector<std::pair<std::string, std::string>> coarse_mesh() {
+  return {{"1       bare      68.114   448", "1       bare      68.114   28"},
+          {"1       buoy      50.000   320", "1       buoy      50.000   20"},
+          {"1       bare      52.101   256", "1       bare      52.101   16"},
+          {"\"Curv1N383\"", "\"Curv1N25\""},
+          {"\"BendMom1N383\"", "\"BendMom1N25\""}};
+}
+
+TEST(HermiteDeck, MixedDeckRunsBothKindsOfLineSideBySide) {
+  // A chain (EI = 0) beside the cable in one deck: each line's statics is that of its own
+  // deck (the lines share nothing), the static profile lists both by id, and a held march keeps
+  // both at their static tensions (every line committed at every step).
+  if (!std::filesystem::exists(shared_deck("lozon_gomex80_power_cable.dat"))) GTEST_SKIP() << "no shared decks";
+  const deck::Deck alone = deck::read_deck(variant("alone", coarse_mesh()));
+  Model cable_only(deck_to_spec(alone));
+  cable_only.solve_statics();
+  const std::string buoy_row = "buoy      0.290  59.53         4.69e8   0.0  1.99e4   1.2   0.1   1.0   0.0\n";
+  std::vector<std::pair<std::string, std::string>> edits = coarse_mesh();
+  edits.push_back({buoy_row, buoy_row + "chain 0.160 150.0 1.0e9 0.0 0.0 1.2 0.1 1.0 0.0\n"});
+  edits.push_back({"2   Fixed    125.0   0.0  -80.0\n", "2   Fixed    125.0   0.0  -80.0\n3 Coupled -5.0 0.0 -14.0\n4 Fixed -300.0 0.0 -80.0\n"});
+  edits.push_back({"1   1      2      -\n", "1   1      2      -\n2   3      4      -\n"});
+  edits.push_back({"1       bare      52.101   16\n", "1       bare      52.101   16\n2 chain 330.0 30\n"});
+  const deck::Deck deck = deck::read_deck(variant("mixed_lines", edits));
+  Model model(deck_to_spec(deck));
+  ASSERT_EQ(model.lines().size(), 1u);
+  ASSERT_EQ(model.hermite_lines().size(), 1u);
+  model.solve_statics();
+  const HermiteLineResult& cable = model.hermite_lines().front();
+  const HermiteLineResult& reference = cable_only.hermite_lines().front();
+  EXPECT_NEAR((cable.end_force - reference.end_force).norm(), 0.0, 1e-9 * reference.end_force.norm());
+  const std::vector<io::StaticProfileLine> profile = static_profile(model);
+  ASSERT_EQ(profile.size(), 2u);
+  EXPECT_EQ(profile[0].line_id, 1);
+  EXPECT_EQ(profile[1].line_id, 2);
+  EXPECT_EQ(profile[0].tension.size(), 65u);
+  EXPECT_EQ(profile[1].tension.size(), 31u);
+  const double chain_tension = model.lines().front().end_force.head<3>().norm();
+  const double cable_tension = cable.end_force.head<3>().norm();
+  model.start_dynamics();
+  for (int step = 0; step < 20; ++step) model.advance(0.05);
+  EXPECT_NEAR(model.time(), 1.0, 1e-12);
+  EXPECT_NEAR(model.lines().front().end_force.head<3>().norm(), chain_tension, 1e-6 * chain_tension);
+  EXPECT_NEAR(model.hermite_lines().front().end_force.head<3>().norm(), cable_tension, 1e-6 * cable_tension);
+}
+
+TEST(HermiteDeck, LineTooShortOrTooLongForItsSpanStopsByName) {
+  // No wrong state reaches the dynamics: a line stretched past maxStrain across its span is
+  // refused naming the line, and one too long to hang without folding on the bed stops in
+  // its catenary seed naming the line.
+  if (!std::filesystem::exists(shared_deck("lozon_gomex80_power_cable.dat"))) GTEST_SKIP() << "no shared decks";
+  const auto statics_error = [](std::vector<std::pair<std::string, std::string>> edits) -> std::string {
+    try {
+      Model model(deck_to_spec(deck::read_deck(variant("span", edits))));
+      model.solve_statics();
+    } catch (const Error& error) {
+      return error.what();
+    }
+    return "(solved)";
+  };
+  std::vector<std::pair<std::string, std::string>> too_short = coarse_mesh();
+  too_short.push_back({"2   Fixed    125.0   0.0  -80.0", "2   Fixed    300.0   0.0  -80.0"});
+  const std::string short_error = statics_error(too_short);
+  EXPECT_NE(short_error.find("line 1"), std::string::npos) << short_error;
+  EXPECT_NE(short_error.find("exceeds maxStrain 0.5: the line (unstretched"), std::string::npos) << short_error;
+  EXPECT_NE(short_error.find("is too short for its span"), std::string::npos)
+      << short_error;
+  std::vector<std::pair<std::string, std::string>> too_long = coarse_mesh();
+  too_long.push_back({"2   Fixed    125.0   0.0  -80.0", "2   Fixed    15.0   0.0  -80.0"});
+  const std::string long_error = statics_error(too_long);
+  EXPECT_NE(long_error.find("line 1"), std::string::npos) << long_error;
+  EXPECT_NE(long_error.find("(solved)"), 0u) << long_error;
+}
+
 TEST(HermiteDeck, UnbuiltFiniteEiFeaturesAreRefusedByName) {
   if (!std::filesystem::exists(shared_deck("lozon_gomex80_power_cable.dat"))) GTEST_SKIP() << "no shared decks";
   const std::string buoy_row = "buoy      0.290  59.53         4.69e8   0.0  1.99e4   1.2   0.1   1.0   0.0\n";

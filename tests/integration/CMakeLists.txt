@@ -93,7 +93,7 @@ if(EXISTS "${SHARED_DECKS}")
   # original's printed 9.32017E+003 N and 9.6834389E-002 1/m).
   cabledyn_driver_test(driver.gomex80_power_cable_statics "${SHARED_DECKS}" 0
     ARGS lozon_gomex80_power_cable.dat ${RUN_DIR}/gomex80
-    STDERR "finite-EI: 1\\]|Line 1 fairlead effective tension:  9.32017E\\+003 N|finite-EI statics: [0-9]+ continuation stage"
+    STDERR "EI=0: 0, finite-EI: 1.|Line 1 fairlead effective tension:  9.32017E\\+003 N|finite-EI statics: [0-9]+ continuation stage"
     FILE ${RUN_DIR}/gomex80.out
     FILE_MATCH "static IC; converged=T|Curv1N383\tBendMom1N383|\t 9.3201701E\\+003\t.*\t 9.6834389E-002\t")
   cabledyn_driver_test(driver.gomex80_power_cable_heave_runs "${SHARED_DECKS}" 0

@@ -164,9 +164,6 @@ void refuse_unbuilt_bending(const deck::Deck& deck, std::vector<deck::Diagnostic
                               kLaterBending));
   if (o.cable_statics.value == deck::CableStatics::kSequenced)
     out.push_back(unsupported(o.cable_statics.line, "OPTION cable_statics sequenced (mesh sequencing)", kLaterBending));
-  if (o.modified_newton.value)
-    out.push_back(unsupported(o.modified_newton.line, "OPTION modified_newton True on a finite-EI line",
-                              kLaterBending));
 }
 
 dynamics::TensileSafety tensile_safety(deck::TensileSafety mode) {
@@ -218,20 +215,12 @@ std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck) {
   if (!deck.failures.empty()) out.push_back(unsupported(first_line(deck.failures), "FAILURE", kLaterPoints));
   if (!deck.controls.empty()) out.push_back(unsupported(first_line(deck.controls), "CONTROL", "OpenFAST issue"));
   if (!deck.attachments.empty()) out.push_back(unsupported(first_line(deck.attachments), "ATTACHMENTS", kLaterBending));
-  // A pinned END CONNECTIONS row (Stiffness 0, Pinned, Free, Zero) is the default end and runs;
-  // a rotational spring, a Rigid end and the torsion columns are not built on this route.
+  // END CONNECTIONS: pinned, rotational-spring and Rigid ends run (model/hermite_lines.cpp);
+  // the torsion columns do not (no torsion model).
   for (const deck::EndConnection& row : deck.end_connections) {
     const std::string where = "END CONNECTIONS LINE " + std::to_string(row.line_id) + " End " +
                               (row.end == deck::LineEndSide::kA ? "A" : "B");
-    if (row.bending.kind != deck::BendingRestraint::Kind::kPinned)
-      out.push_back(unsupported(row.line, where + " Stiffness \"" + row.bending.as_written +
-                                              "\" (a " +
-                                              (row.bending.kind == deck::BendingRestraint::Kind::kRigid
-                                                   ? std::string("Rigid end")
-                                                   : std::string("rotational spring")) +
-                                              "; only a pinned end, Stiffness 0, runs)",
-                                kLaterBending));
-    else if (row.torsion)
+    if (row.torsion)
       out.push_back(unsupported(row.line, where + " torsion columns (no torsion model)", "torsion issue"));
   }
   if (!deck.syrope_ic.empty()) out.push_back(unsupported(first_line(deck.syrope_ic), "SYROPE IC", "constitutive-laws issue"));
@@ -368,6 +357,17 @@ ModelSpec deck_to_spec(const deck::Deck& deck, std::vector<MotionSample> motion)
         const deck::LineType& type = line_type(deck, section.type_name, section.line);
         cable.sections.push_back({solver_line_type(deck, type), type.ei, section.length, section.num_segs});
       }
+      for (const deck::EndConnection& row : deck.end_connections) {
+        if (row.line_id != cable.id) continue;
+        line::HermiteEndConnection& end = row.end == deck::LineEndSide::kA ? cable.connections.a : cable.connections.b;
+        switch (row.bending.kind) {
+          case deck::BendingRestraint::Kind::kPinned: end.kind = line::HermiteEndKind::kPinned; break;
+          case deck::BendingRestraint::Kind::kSpring: end.kind = line::HermiteEndKind::kSpring; break;
+          case deck::BendingRestraint::Kind::kRigid: end.kind = line::HermiteEndKind::kRigid; break;
+        }
+        end.stiffness = row.bending.stiffness;
+        end.direction = vec(row.direction);
+      }
       spec.hermite_lines.push_back(std::move(cable));
       continue;
     }
@@ -390,6 +390,7 @@ ModelSpec deck_to_spec(const deck::Deck& deck, std::vector<MotionSample> motion)
   spec.hermite.tensile_safety = tensile_safety(o.tensile_safety.value);
   spec.hermite.tensile_strain_tolerance = o.tensile_strain_tolerance.value;
   spec.hermite.max_strain = o.max_strain.value;
+  spec.hermite.modified_newton = o.modified_newton.value;
   // A current from a WaterKin file reaches the statics too; the Hermite statics in a current
   // is not built (the option rows are refused by unsupported_features).
   if (spec.current && !spec.hermite_lines.empty())

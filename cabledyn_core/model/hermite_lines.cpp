@@ -1,6 +1,7 @@
 // The model's bending cables (EI > 0): cubic-Hermite lines held at both ends by held points
-// (Fixed, Coupled, Vessel, Body<N>), beside the EI = 0 lines. Statics through
-// statics/hermite_cable_statics (pinned ends, still water), dynamics through
+// (Fixed, Coupled, Vessel, Body<N>), beside the EI = 0 lines, their tangents pinned, on a
+// rotational spring or Rigid (END CONNECTIONS; the direction turns with a body or vessel that
+// holds the end). Statics through statics/hermite_cable_statics (still water), dynamics through
 // dynamics/hermite_line_stepper, stepped into a trial state and committed with every other
 // line (model.cpp: all commit or none). docs/theory_hermite_cable.md, "The model route".
 #include <algorithm>
@@ -42,6 +43,32 @@ int Model::hermite_line_index(int id) const {
   return -1;
 }
 
+line::EndDirections Model::hermite_end_directions(const HermiteRuntime& runtime, double t) const {
+  auto direction = [&](int point_index, const line::HermiteEndConnection& connection) {
+    line::EndDirection out;
+    out.direction = connection.direction.normalized();
+    const PointSpec& point = spec_.points[point_index];
+    const object::RigidMotion* holder = nullptr;
+    object::RigidMotion motion;
+    if (point.kind == PointKind::kBody) {
+      motion = spec_.bodies[body_of_point_[point_index]].motion->at(t);
+      holder = &motion;
+    } else if ((point.kind == PointKind::kCoupled || point.kind == PointKind::kVessel) && spec_.vessel &&
+               !host_motion_.active()) {
+      motion = spec_.vessel->at(t);
+      holder = &motion;
+    }
+    if (holder) {
+      // d = R d0, d' = omega x d, d'' = alpha x d + omega x d' (spec "Prescribed vessel motion").
+      out.direction = holder->rotation * out.direction;
+      out.rate = holder->omega.cross(out.direction);
+      out.acceleration = holder->alpha.cross(out.direction) + holder->omega.cross(out.rate);
+    }
+    return out;
+  };
+  return {direction(runtime.point_a, runtime.spec.connections.a), direction(runtime.point_b, runtime.spec.connections.b)};
+}
+
 void Model::build_hermite_lines() {
   const dynamics::GeneralisedAlpha scheme = dynamics::GeneralisedAlpha::from_rho_inf(spec_.rho_inf);
   dynamics::HermiteStepperSettings settings;
@@ -50,6 +77,7 @@ void Model::build_hermite_lines() {
   settings.max_substeps = spec_.hermite.max_substeps;
   settings.tensile_safety = spec_.hermite.tensile_safety;
   settings.tensile_strain_tolerance = spec_.hermite.tensile_strain_tolerance;
+  settings.modified_newton = spec_.hermite.modified_newton;
   const env::FluidField* fluid = spec_.sea ? spec_.sea.get() : (spec_.current ? &*spec_.current : nullptr);
   if (!fluid) fluid = &kStillWater;
   for (const HermiteLineSpec& cable : spec_.hermite_lines) {
@@ -74,7 +102,14 @@ void Model::build_hermite_lines() {
                          std::to_string(spec_.points[end].id));
     runtime->line = std::make_unique<line::HermiteLine>(name, cable.sections, spec_.environment,
                                                         spec_.hermite.quadrature);
-    runtime->stepper = std::make_unique<dynamics::HermiteLineStepper>(*runtime->line, scheme, settings, fluid);
+    // The connections with their directions at t = 0 in global axes (a turning end passes its
+    // directions at every step).
+    dynamics::HermiteStepperSettings line_settings = settings;
+    line_settings.connections = cable.connections;
+    const line::EndDirections initial = hermite_end_directions(*runtime, 0.0);
+    line_settings.connections.a.direction = initial.a.direction;
+    line_settings.connections.b.direction = initial.b.direction;
+    runtime->stepper = std::make_unique<dynamics::HermiteLineStepper>(*runtime->line, scheme, line_settings, fluid);
     zero_state(runtime->committed, runtime->line->dof_count());
     zero_state(runtime->trial, runtime->line->dof_count());
     HermiteLineResult result;
@@ -96,6 +131,10 @@ void Model::solve_hermite_statics() {
     if (a.position.z() < b.position.z())
       throw InputError(name, "End A", "fairlead (NodeA) must not be below End B anchor (NodeB)",
                        format_value(a.position.z()));
+    settings.connections = runtime.spec.connections;
+    const line::EndDirections directions = hermite_end_directions(runtime, 0.0);
+    settings.connections.a.direction = directions.a.direction;
+    settings.connections.b.direction = directions.b.direction;
     const statics::HermiteCableStatics result =
         statics::solve_hermite_cable_statics(*runtime.line, a.position, b.position, settings, messages_);
     // A line too short for its span hangs as a bar stretched far beyond any cable's strain:
@@ -133,6 +172,7 @@ void Model::solve_hermite_statics() {
     runtime.committed.a.setZero();
     runtime.committed.force.setZero();
     runtime.end_force << result.end_a_force, result.end_b_force;
+    runtime.end_moment << result.end_a_moment, result.end_b_moment;
     runtime.dynamic = false;
     HermiteLineResult& out = hermite_results_[k];
     node_positions(result.q, out.static_positions);
@@ -152,9 +192,12 @@ void Model::solve_hermite_statics() {
 
 void Model::start_hermite_dynamics() {
   for (auto& runtime : hermite_) {
+    const line::EndDirections directions = hermite_end_directions(*runtime, time_);
     runtime->stepper->initialize(runtime->committed,
-                                 {point_motion(runtime->point_a, time_), point_motion(runtime->point_b, time_)}, time_);
+                                 {point_motion(runtime->point_a, time_), point_motion(runtime->point_b, time_)}, time_,
+                                 &directions);
     runtime->end_force = runtime->stepper->end_forces(runtime->committed);
+    runtime->end_moment = runtime->stepper->end_moments(runtime->committed);
     runtime->dynamic = true;
   }
 }
@@ -167,7 +210,10 @@ void Model::step_hermite_lines(double t, double dt) {
     runtime->trial.force = runtime->committed.force;
     const dynamics::EndMotions start{point_motion(runtime->point_a, t), point_motion(runtime->point_b, t)};
     const dynamics::EndMotions next{point_motion(runtime->point_a, t + dt), point_motion(runtime->point_b, t + dt)};
-    const dynamics::HermiteAdvanceReport report = runtime->stepper->advance(runtime->trial, t, dt, start, next);
+    const line::EndDirections directions_start = hermite_end_directions(*runtime, t);
+    const line::EndDirections directions_next = hermite_end_directions(*runtime, t + dt);
+    const dynamics::HermiteAdvanceReport report =
+        runtime->stepper->advance(runtime->trial, t, dt, start, next, &directions_start, &directions_next);
     last_iterations_ += report.iterations;
     last_max_iterations_ = std::max(last_max_iterations_, report.iterations);
     // Nothing is committed yet: a failed cable stops the step before any line commits.
@@ -177,6 +223,7 @@ void Model::step_hermite_lines(double t, double dt) {
                                  " substeps (recovery_max_substeps); residual",
                              format_value(report.residual_norm));
     runtime->trial_end_force = runtime->stepper->end_forces(runtime->trial);
+    runtime->trial_end_moment = runtime->stepper->end_moments(runtime->trial);
   }
 }
 
@@ -184,6 +231,7 @@ void Model::commit_hermite_lines() {
   for (auto& runtime : hermite_) {
     std::swap(runtime->committed, runtime->trial);
     runtime->end_force = runtime->trial_end_force;
+    runtime->end_moment = runtime->trial_end_moment;
   }
 }
 
@@ -207,6 +255,10 @@ void Model::refresh_hermite_results() {
       const double right = i < line.element_count() ? elements[i].params.bending_stiffness : left;
       out.node_bend_moment[i] = 0.5 * (left + right) * out.node_curvature[i];
     }
+    // At a restrained end the bending moment is the connection moment (spec: they are equal at
+    // equilibrium; the connection moment is the weak-form one, exact on any mesh).
+    if (runtime.spec.connections.a.restrained()) out.node_bend_moment[0] = runtime.end_moment.head<3>().norm();
+    if (runtime.spec.connections.b.restrained()) out.node_bend_moment[nodes - 1] = runtime.end_moment.tail<3>().norm();
     point_results_[runtime.point_a].force += out.end_force.head<3>();
     point_results_[runtime.point_b].force += out.end_force.tail<3>();
   }

@@ -210,6 +210,8 @@ class Model {
   void step_hermite_lines(double t, double dt);
   void commit_hermite_lines();
   void refresh_hermite_results();
+  // A restrained end's reference direction at t: d0 turned with the holding body or vessel.
+  line::EndDirections hermite_end_directions(const HermiteRuntime& runtime, double t) const;
   // model/line_system_statics.cpp
   void solve_free_point_statics();
   // model/line_system_dynamics.cpp

@@ -36,6 +36,9 @@ struct Model::HermiteRuntime {
   dynamics::HermiteLineState trial;
   Eigen::Matrix<double, 6, 1> end_force{Eigen::Matrix<double, 6, 1>::Zero()};  // of committed
   Eigen::Matrix<double, 6, 1> trial_end_force{Eigen::Matrix<double, 6, 1>::Zero()};
+  // The END CONNECTIONS moments on the holding objects [A; B], N m (zero at pinned ends).
+  Eigen::Matrix<double, 6, 1> end_moment{Eigen::Matrix<double, 6, 1>::Zero()};
+  Eigen::Matrix<double, 6, 1> trial_end_moment{Eigen::Matrix<double, 6, 1>::Zero()};
   bool dynamic{false};  // start_dynamics() ran: end forces come from the stepper
 };
 

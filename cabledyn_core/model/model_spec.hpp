@@ -66,6 +66,9 @@ struct HermiteLineSpec {
   int end_a_point{0};  ///< point id at End A (fairlead/top)
   int end_b_point{0};  ///< point id at End B (anchor)
   std::vector<line::HermiteSection> sections;
+  /// END CONNECTIONS: kind, stiffness and d0, in the frame of the object holding the end (a
+  /// vessel or body point: its body axes; otherwise global axes). Omitted ends are pinned.
+  line::HermiteEndConnections connections;
   bool write_positions{false};  ///< Outputs flag p
   bool write_tensions{false};   ///< Outputs flag t
   int deck_line{0};
@@ -78,6 +81,7 @@ struct HermiteSettings {
   int max_substeps{1024};              ///< recovery_max_substeps
   dynamics::TensileSafety tensile_safety{dynamics::TensileSafety::kOff};
   double tensile_strain_tolerance{2e-6};
+  bool modified_newton{false};         ///< modified_newton
   /// maxStrain: a static state with an element-mean strain above it (a line too short for its
   /// span) is refused by name; 0 disables.
   double max_strain{0.5};

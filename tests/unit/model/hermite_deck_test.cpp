@@ -161,6 +161,38 @@ TEST(HermiteDeck, Gomex80HeaveDeckRunsAboutItsStaticTension) {
   RecordProperty("subdivided_intervals", std::to_string(stats.subdivided_intervals));
 }
 
+TEST(HermiteDeck, ClampedHangOffOnAPitchingVesselFollowsItsTurningRay) {
+  // lazy_wave_vessel_motion.dat: End A clamped (Rigid) along (0.1461, 0, -0.9893) on a vessel in
+  // a surge, heave and pitch record. At t = 0 the clamp direction is the static hang-off
+  // tangent, so the clamp carries almost no moment (BendMom1N1); in the march the end tangent
+  // stays on the ray R(t) d0 exactly, the clamp moment grows with the pitch, and it equals
+  // EI kappa at the next node to the mesh's resolution. The first 4 s (80 steps).
+  if (!std::filesystem::exists(shared_deck("lazy_wave_vessel_motion.dat"))) GTEST_SKIP() << "no shared decks";
+  const deck::Deck deck = deck::read_deck(shared_deck("lazy_wave_vessel_motion.dat"));
+  ModelSpec spec = deck_to_spec(deck, motion_of(deck));
+  ASSERT_EQ(spec.hermite_lines.size(), 1u);
+  ASSERT_EQ(spec.hermite_lines[0].connections.a.kind, line::HermiteEndKind::kRigid);
+  ASSERT_TRUE(spec.vessel);
+  Model model(std::move(spec));
+  model.solve_statics();
+  const std::vector<io::ChannelSpec> channels = channels_of(deck, model);
+  EXPECT_LT(value_of(model, channels, "BendMom1N1"), 5.0);  // N m; sqrt(EI T) x 1 deg is 230
+  EXPECT_NEAR(value_of(model, channels, "FairTen1"), 9320.17, 0.01 * 9320.17);
+  model.start_dynamics();
+  const Eigen::Vector3d d0 = Eigen::Vector3d(0.1461, 0.0, -0.9893).normalized();
+  double worst_off_ray = 0.0, largest_moment = 0.0;
+  for (int step = 1; step <= 80; ++step) {
+    model.advance(0.05);
+    const Eigen::VectorXd& q = model.hermite_lines()[0].state->q;
+    const Eigen::Vector3d ray = model.spec().vessel->at(model.time()).rotation * d0;
+    worst_off_ray = std::max(worst_off_ray, q.segment<3>(3).normalized().cross(ray).norm());
+    largest_moment = std::max(largest_moment, value_of(model, channels, "BendMom1N1"));
+  }
+  EXPECT_LT(worst_off_ray, 1e-13);
+  EXPECT_GT(largest_moment, 50.0);
+  RecordProperty("largest_BendMom1N1_first_4s_Nm", std::to_string(largest_moment));
+}
+
 // The gomex80 deck with `from` replaced by `to` (each must occur), written to a temporary file.
 std::filesystem::path variant(const std::string& name, const std::vector<std::pair<std::string, std::string>>& edits) {
   std::ifstream in(shared_deck("lozon_gomex80_power_cable.dat"));
@@ -280,12 +312,14 @@ TEST(HermiteDeck, UnbuiltFiniteEiFeaturesAreRefusedByName) {
       "LineID  End  Stiffness  EzX     EzY  EzZ\n"
       "(-)     (-)  (N-m/rad)  (-)     (-)  (-)\n";
   const std::string options = "--------------------- OPTIONS";
-  EXPECT_NE(refusal(variant("rigid", {{options, end_connections + "1 A Rigid 0.1461 0.0 -0.9893\n" + options}}))
-                .find("END CONNECTIONS LINE 1 End A Stiffness \"Rigid\" (a Rigid end; only a pinned end, Stiffness "
-                      "0, runs) is not supported yet"),
-            std::string::npos);
-  EXPECT_NE(refusal(variant("spring", {{options, end_connections + "1 B 5.0e3 1 0 0\n" + options}}))
-                .find("(a rotational spring; only a pinned end"),
+  // Rigid and rotational-spring ends run; the torsion columns are refused by name.
+  EXPECT_EQ(refusal(variant("rigid", {{options, end_connections + "1 A Rigid 0.1461 0.0 -0.9893\n" + options}})),
+            "(accepted)");
+  EXPECT_EQ(refusal(variant("spring", {{options, end_connections + "1 A 5.0e3 0.1461 0.0 -0.9893\n" + options}})),
+            "(accepted)");
+  EXPECT_NE(refusal(variant("torsion", {{options, end_connections + "1 A Rigid 0.1461 0.0 -0.9893 Rigid 0 1 0\n" +
+                                                      options}}))
+                .find("torsion columns (no torsion model)"),
             std::string::npos);
   // Stiffness 0 is the pinned end, the default: the deck runs as without the row.
   const std::filesystem::path pinned =

@@ -562,23 +562,28 @@ Eigen::Matrix<double, 6, 1> HermiteLineStepper::end_forces(const HermiteLineStat
   return out;
 }
 
+Eigen::Matrix<double, 6, 1> HermiteLineStepper::end_node_reaction(const HermiteLineState& state, int end) const {
+  // r + M a on the end node's six DOFs: only the end element's mass reaches them, so one block
+  // product (no line-sized work or allocation).
+  const int element = end == 0 ? 0 : line_.element_count() - 1;
+  const int node = end == 0 ? 0 : line_.node_count() - 1;
+  const int row = end == 0 ? 0 : 6;
+  const line::Vec12 inertia = step_mass_[element] * state.a.segment<12>(6 * element);
+  return state.force.segment<6>(6 * node) + inertia.segment<6>(row);
+}
+
 Eigen::Matrix<double, 6, 1> HermiteLineStepper::end_reactions(const HermiteLineState& state) const {
-  Eigen::VectorXd inertia(line_.dof_count());
-  multiply_step_mass(state.a, inertia);
-  const int last = 6 * (line_.node_count() - 1);
   Eigen::Matrix<double, 6, 1> out;
-  out << -(state.force.segment<3>(0) + inertia.segment<3>(0)),
-      -(state.force.segment<3>(last) + inertia.segment<3>(last));
+  out << -end_node_reaction(state, 0).head<3>(), -end_node_reaction(state, 1).head<3>();
   return out;
 }
 
 Eigen::Matrix<double, 6, 1> HermiteLineStepper::end_moments(const HermiteLineState& state) const {
   Eigen::Matrix<double, 6, 1> out = Eigen::Matrix<double, 6, 1>::Zero();
   if (!settings_.connections.any_restrained()) return out;
-  Eigen::VectorXd reaction(line_.dof_count());
-  multiply_step_mass(state.a, reaction);
-  reaction += state.force;  // r + M a: what the supports hold
-  out << dofs_.connection_moment(state.q, reaction, 0), dofs_.connection_moment(state.q, reaction, 1);
+  const int last = 6 * (line_.node_count() - 1);
+  out << dofs_.connection_moment(Eigen::Vector3d(state.q.segment<3>(3)), end_node_reaction(state, 0).tail<3>(), 0),
+      dofs_.connection_moment(Eigen::Vector3d(state.q.segment<3>(last + 3)), end_node_reaction(state, 1).tail<3>(), 1);
   return out;
 }
 

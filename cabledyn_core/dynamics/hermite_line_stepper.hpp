@@ -129,6 +129,8 @@ class HermiteLineStepper {
 
  private:
   void set_ends(HermiteLineState& state, const EndMotions& ends) const;
+  // r + M a on the six DOFs of end 0 (A) or 1 (B).
+  Eigen::Matrix<double, 6, 1> end_node_reaction(const HermiteLineState& state, int end) const;
   void multiply_step_mass(const Eigen::VectorXd& x, Eigen::VectorXd& out) const;
   void begin_step(const HermiteLineState& committed, double t);
   double force_scale(const HermiteLineState& committed, const Eigen::VectorXd& inertia) const;

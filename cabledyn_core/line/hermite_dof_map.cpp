@@ -146,12 +146,16 @@ void HermiteDofMap::add_springs(const Eigen::VectorXd& q, double weight, Eigen::
 Eigen::Vector3d HermiteDofMap::connection_moment(const Eigen::VectorXd& q, const Eigen::VectorXd& residual,
                                                  int end) const {
   const int slot = 6 * node_of(end) + 3;
-  const Eigen::Vector3d m = q.segment<3>(slot);
+  return connection_moment(Eigen::Vector3d(q.segment<3>(slot)), Eigen::Vector3d(residual.segment<3>(slot)), end);
+}
+
+Eigen::Vector3d HermiteDofMap::connection_moment(const Eigen::Vector3d& m, const Eigen::Vector3d& tangent_residual,
+                                                 int end) const {
   switch (end_[end].kind) {
     case HermiteEndKind::kSpring:
       return m.cross(evaluate_rotational_spring(end_[end].stiffness, m, end_[end].direction, name_.c_str()).gradient);
     case HermiteEndKind::kRigid:
-      return -m.cross(Eigen::Vector3d(residual.segment<3>(slot)));
+      return -m.cross(tangent_residual);
     case HermiteEndKind::kPinned:
       break;
   }

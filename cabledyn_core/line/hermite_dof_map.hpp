@@ -72,6 +72,8 @@ class HermiteDofMap {
   /// m x g_m, g_m = dU/dm for a spring, -r_m (the line's residual on the tangent without the
   /// constraint) for a Rigid end, zero for a pinned one.
   Eigen::Vector3d connection_moment(const Eigen::VectorXd& q, const Eigen::VectorXd& residual, int end) const;
+  /// The same from the end tangent m and the residual on its three coordinates.
+  Eigen::Vector3d connection_moment(const Eigen::Vector3d& m, const Eigen::Vector3d& tangent_residual, int end) const;
 
  private:
   int node_of(int end) const noexcept { return end == 0 ? 0 : node_count() - 1; }

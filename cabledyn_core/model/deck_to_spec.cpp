@@ -357,16 +357,16 @@ ModelSpec deck_to_spec(const deck::Deck& deck, std::vector<MotionSample> motion)
         const deck::LineType& type = line_type(deck, section.type_name, section.line);
         cable.sections.push_back({solver_line_type(deck, type), type.ei, section.length, section.num_segs});
       }
-      for (const deck::EndConnection& row : deck.end_connections) {
-        if (row.line_id != cable.id) continue;
-        line::HermiteEndConnection& end = row.end == deck::LineEndSide::kA ? cable.connections.a : cable.connections.b;
-        switch (row.bending.kind) {
+      for (const deck::EndConnection& connection : deck.end_connections) {
+        if (connection.line_id != cable.id) continue;
+        line::HermiteEndConnection& end = connection.end == deck::LineEndSide::kA ? cable.connections.a : cable.connections.b;
+        switch (connection.bending.kind) {
           case deck::BendingRestraint::Kind::kPinned: end.kind = line::HermiteEndKind::kPinned; break;
           case deck::BendingRestraint::Kind::kSpring: end.kind = line::HermiteEndKind::kSpring; break;
           case deck::BendingRestraint::Kind::kRigid: end.kind = line::HermiteEndKind::kRigid; break;
         }
-        end.stiffness = row.bending.stiffness;
-        end.direction = vec(row.direction);
+        end.stiffness = connection.bending.stiffness;
+        end.direction = vec(connection.direction);
       }
       spec.hermite_lines.push_back(std::move(cable));
       continue;

@@ -35,6 +35,15 @@ void node_positions(const Eigen::VectorXd& x, Eigen::VectorXd& out) {
   for (Eigen::Index i = 0; i < nodes; ++i) out.segment<3>(3 * i) = x.segment<3>(6 * i);
 }
 
+// The END CONNECTIONS with their directions in global axes (as the object holding each end
+// has them at that time).
+line::HermiteEndConnections global_connections(line::HermiteEndConnections connections,
+                                               const line::EndDirections& directions) {
+  connections.a.direction = directions.a.direction;
+  connections.b.direction = directions.b.direction;
+  return connections;
+}
+
 }  // namespace
 
 int Model::hermite_line_index(int id) const {
@@ -105,10 +114,7 @@ void Model::build_hermite_lines() {
     // The connections with their directions at t = 0 in global axes (a turning end passes its
     // directions at every step).
     dynamics::HermiteStepperSettings line_settings = settings;
-    line_settings.connections = cable.connections;
-    const line::EndDirections initial = hermite_end_directions(*runtime, 0.0);
-    line_settings.connections.a.direction = initial.a.direction;
-    line_settings.connections.b.direction = initial.b.direction;
+    line_settings.connections = global_connections(cable.connections, hermite_end_directions(*runtime, 0.0));
     runtime->stepper = std::make_unique<dynamics::HermiteLineStepper>(*runtime->line, scheme, line_settings, fluid);
     zero_state(runtime->committed, runtime->line->dof_count());
     zero_state(runtime->trial, runtime->line->dof_count());
@@ -131,10 +137,7 @@ void Model::solve_hermite_statics() {
     if (a.position.z() < b.position.z())
       throw InputError(name, "End A", "fairlead (NodeA) must not be below End B anchor (NodeB)",
                        format_value(a.position.z()));
-    settings.connections = runtime.spec.connections;
-    const line::EndDirections directions = hermite_end_directions(runtime, 0.0);
-    settings.connections.a.direction = directions.a.direction;
-    settings.connections.b.direction = directions.b.direction;
+    settings.connections = global_connections(runtime.spec.connections, hermite_end_directions(runtime, 0.0));
     const statics::HermiteCableStatics result =
         statics::solve_hermite_cable_statics(*runtime.line, a.position, b.position, settings, messages_);
     // A line too short for its span hangs as a bar stretched far beyond any cable's strain:

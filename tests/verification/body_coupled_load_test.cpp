@@ -17,6 +17,7 @@
 #include "cabledyn_core/math/rotation.hpp"
 #include "cabledyn_core/model/deck_to_spec.hpp"
 #include "cabledyn_core/model/model.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace cabledyn::model {
 namespace {
@@ -49,8 +50,7 @@ constexpr const char* kDeck =
     "50.0 WtrDpth\n";
 
 ModelSpec base_spec() {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "cabledyn_body_coupled_load";
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = test::scratch_dir("body_coupled_load");
   std::ofstream(dir / "deck.dat") << kDeck;
   return deck_to_spec(deck::read_deck(dir / "deck.dat"));
 }

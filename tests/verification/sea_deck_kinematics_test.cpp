@@ -28,6 +28,7 @@
 #include "cabledyn_core/env/sea_state.hpp"
 #include "cabledyn_core/model/deck_to_spec.hpp"
 #include "cabledyn_core/model/model.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace cabledyn {
 namespace {
@@ -112,8 +113,7 @@ Expected closed_form(const std::vector<Component>& components, double mean, doub
 
 std::filesystem::path write_case(const std::string& name, const std::string& deck,
                                  const std::vector<std::pair<std::string, std::string>>& files) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("cabledyn_sea_" + name);
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = test::scratch_dir("sea_" + name);
   std::ofstream(dir / "case.dat") << deck;
   for (const auto& [file, text] : files) std::ofstream(dir / file) << text;
   return dir / "case.dat";

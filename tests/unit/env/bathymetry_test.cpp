@@ -11,6 +11,7 @@
 
 #include "cabledyn_core/base/errors.hpp"
 #include "cabledyn_core/env/bathymetry_file.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace cabledyn::env {
 namespace {
@@ -166,7 +167,7 @@ TEST(BathymetryFile, GridErrorsAreNamed) {
 }
 
 TEST(BathymetryFile, ReadsAFileFromDisk) {
-  const std::filesystem::path path = std::filesystem::temp_directory_path() / "cabledyn_bathymetry_test.bty";
+  const std::filesystem::path path = test::scratch_dir("bathymetry") / "site.bty";
   {
     std::ofstream out(path);
     out << "0 0 100\n100 0 90\n0 50 100\n100 50 90\n";

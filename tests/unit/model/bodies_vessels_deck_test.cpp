@@ -25,6 +25,7 @@
 #include "cabledyn_core/model/model.hpp"
 #include "cabledyn_core/model/model_outputs.hpp"
 #include "cabledyn_core/model/vessel_files.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace cabledyn::model {
 namespace {
@@ -48,8 +49,7 @@ constexpr const char* kTail =
 
 std::filesystem::path write_files(const std::string& name, const std::string& deck,
                                   const std::string& aux_name = {}, const std::string& aux = {}) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("cabledyn_vessels_" + name);
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = test::scratch_dir("vessels_" + name);
   std::ofstream(dir / "deck.dat") << deck;
   if (!aux_name.empty()) std::ofstream(dir / aux_name) << aux;
   return dir / "deck.dat";

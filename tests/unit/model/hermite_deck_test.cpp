@@ -21,6 +21,7 @@
 #include "cabledyn_core/model/deck_to_spec.hpp"
 #include "cabledyn_core/model/model.hpp"
 #include "cabledyn_core/model/model_outputs.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace cabledyn::model {
 namespace {
@@ -202,7 +203,7 @@ std::filesystem::path variant(const std::string& name, const std::vector<std::pa
     EXPECT_NE(at, std::string::npos) << from;
     if (at != std::string::npos) text.replace(at, from.size(), to);
   }
-  const std::filesystem::path path = std::filesystem::temp_directory_path() / ("cabledyn_hermite_" + name + ".dat");
+  const std::filesystem::path path = test::scratch_dir("hermite") / (name + ".dat");
   std::ofstream(path) << text;
   return path;
 }

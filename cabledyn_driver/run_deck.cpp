@@ -217,6 +217,9 @@ io::OutputRoute dynamic_route(const model::ModelSpec& spec) {
 // The static profile, and the static p/t tables of lines that ask for them (static runs only).
 void write_static_files(const std::string& root, const model::Model& model, bool line_tables) {
   io::write_static_profile(io::static_profile_path(root), profile_route(model), model::static_profile(model));
+  // The cubic-Hermite route (every line finite-EI) adds the element extrema (docs/outputs.md).
+  if (profile_route(model) == io::StaticProfileRoute::kHermite)
+    io::write_elements_table(io::elements_path(root), model::element_extrema(model));
   if (!line_tables) return;
   for (const model::LineResult& line : model.lines()) {
     const model::LineSpec& spec = model.spec().lines[model.line_index(line.id)];

@@ -214,15 +214,17 @@ Vec12 hermite_uniform_load(double L0, const Vector3d& f) {
 
 namespace {
 
-// The spec's search for the extreme of |value(xi)|: 16 equal intervals, each bisected at least
-// 5 and at most 12 times toward its larger end, continuing while the midpoint departs from the
-// linear interpolant of the bracket by more than `criterion(local maximum)`.
-template <typename Value, typename Criterion>
-ElementExtreme search_extreme(Value value, Criterion criterion) {
+// The spec's search for the extreme of value(xi) in the order `key` gives (std::abs: the
+// largest magnitude; the identity: the maximum; negation: the minimum): 16 equal intervals,
+// each bisected at least 5 and at most 12 times toward its better end, continuing while the
+// midpoint departs from the linear interpolant of the bracket by more than
+// `criterion(local maximum magnitude)`.
+template <typename Value, typename Criterion, typename Key>
+ElementExtreme search_extreme(Value value, Criterion criterion, Key key) {
   constexpr int kIntervals = 16, kMinBisections = 5, kMaxBisections = 12;
   ElementExtreme best{0.0, value(0.0)};
-  auto consider = [&best](double xi, double f) {
-    if (std::abs(f) > std::abs(best.value)) best = {xi, f};
+  auto consider = [&best, &key](double xi, double f) {
+    if (key(f) > key(best.value)) best = {xi, f};
   };
   double left_xi = 0.0, left_f = best.value;
   for (int k = 1; k <= kIntervals; ++k) {
@@ -235,9 +237,9 @@ ElementExtreme search_extreme(Value value, Criterion criterion) {
       const double fm = value(m);
       consider(m, fm);
       const double local = std::max({std::abs(fl), std::abs(fr), std::abs(fm)});
-      const bool departs = std::abs(std::abs(fm) - 0.5 * (std::abs(fl) + std::abs(fr))) > criterion(local);
+      const bool departs = std::abs(key(fm) - 0.5 * (key(fl) + key(fr))) > criterion(local);
       if (n >= kMinBisections && !departs) break;
-      if (std::abs(fl) > std::abs(fr)) {
+      if (key(fl) > key(fr)) {
         r = m;
         fr = fm;
       } else {
@@ -251,6 +253,8 @@ ElementExtreme search_extreme(Value value, Criterion criterion) {
   return best;
 }
 
+const auto kMagnitude = [](double f) { return std::abs(f); };
+
 }  // namespace
 
 ElementExtreme hermite_peak_curvature(const Vec12& q, double L0) {
@@ -260,13 +264,20 @@ ElementExtreme hermite_peak_curvature(const Vec12& q, double L0) {
         require_regular(p.a.norm(), xi);
         return std::sqrt(p.curvature_squared());
       },
-      [](double local) { return 0.05 * local; });
+      [](double local) { return 0.05 * local; }, kMagnitude);
 }
 
 ElementExtreme hermite_extreme_axial_force(const Vec12& q, double L0, double ea) {
   return search_extreme(
       [&](double xi) { return ea * hermite_point(q, xi, L0).strain(); },
-      [](double local) { return 0.02 * std::max(local, 1.0); });
+      [](double local) { return 0.02 * std::max(local, 1.0); }, kMagnitude);
+}
+
+AxialForceRange hermite_axial_force_range(const Vec12& q, double L0, double ea) {
+  const auto force = [&](double xi) { return ea * hermite_point(q, xi, L0).strain(); };
+  const auto criterion = [](double local) { return 0.02 * std::max(local, 1.0); };
+  return {search_extreme(force, criterion, [](double f) { return -f; }),
+          search_extreme(force, criterion, [](double f) { return f; })};
 }
 
 }  // namespace cabledyn::line

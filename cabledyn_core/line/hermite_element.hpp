@@ -94,4 +94,12 @@ ElementExtreme hermite_peak_curvature(const Vec12& q, double unstretched_length)
 ElementExtreme hermite_extreme_axial_force(const Vec12& q, double unstretched_length,
                                            double axial_stiffness);
 
+/// The least and the greatest axial resultant EA (|r'| - 1) inside the element (signed; the
+/// .elements.out columns), each by the same search in its own order with the 2 % criterion.
+struct AxialForceRange {
+  ElementExtreme minimum, maximum;
+};
+AxialForceRange hermite_axial_force_range(const Vec12& q, double unstretched_length,
+                                          double axial_stiffness);
+
 }  // namespace cabledyn::line

@@ -6,6 +6,7 @@
 
 #include "cabledyn_core/base/errors.hpp"
 #include "cabledyn_core/io/node_geometry.hpp"
+#include "cabledyn_core/line/hermite_element_extrema.hpp"
 #include "cabledyn_core/math/euler_angles.hpp"
 
 namespace cabledyn::model {
@@ -359,6 +360,20 @@ io::StaticsReport statics_report(const Model& model) {
     report.points.push_back(out);
   }
   return report;
+}
+
+std::vector<io::ElementExtremaLine> element_extrema(const Model& model) {
+  std::vector<io::ElementExtremaLine> tables;
+  for (const HermiteLineResult& cable : model.hermite_lines()) {
+    io::ElementExtremaLine table;
+    table.line_id = cable.id;
+    for (const line::HermiteElementExtrema& e : line::hermite_element_extrema(*cable.line, cable.state->q))
+      table.elements.push_back({e.arc_start, e.arc_end, e.peak_curvature.xi, e.peak_curvature.value,
+                                e.bend_moment_at_peak, e.minimum_axial.value, e.minimum_axial.xi,
+                                e.maximum_axial.value, e.maximum_axial.xi});
+    tables.push_back(std::move(table));
+  }
+  return tables;
 }
 
 }  // namespace cabledyn::model

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cabledyn_core/io/channels.hpp"
+#include "cabledyn_core/io/elements_table.hpp"
 #include "cabledyn_core/io/output_files.hpp"
 #include "cabledyn_core/io/statics_json.hpp"
 #include "cabledyn_core/model/model.hpp"
@@ -36,6 +37,9 @@ std::vector<double> node_tensions(const HermiteLineResult& line);
 
 /// The static profile rows of every line (static.out).
 std::vector<io::StaticProfileLine> static_profile(const Model& model);
+
+/// The element extrema of every bending cable at the committed state (.elements.out).
+std::vector<io::ElementExtremaLine> element_extrema(const Model& model);
 
 /// The statics JSON report.
 io::StaticsReport statics_report(const Model& model);

@@ -102,6 +102,15 @@ if(EXISTS "${SHARED_DECKS}")
     STDERR "EI=0: 0, finite-EI: 1.|Line 1 fairlead effective tension:  9.32017E\\+003 N|finite-EI statics: [0-9]+ continuation stage"
     FILE ${RUN_DIR}/gomex80.out
     FILE_MATCH "static IC; converged=T|Curv1N383\tBendMom1N383|\t 9.3201701E\\+003\t.*\t 9.6834389E-002\t")
+  # Its element extrema (.elements.out): every element of the 1024, the peak curvature between
+  # nodes at least the nodal peak (checked against OrcaFlex in the verification tier).
+  set_tests_properties(driver.gomex80_power_cable_statics PROPERTIES FIXTURES_SETUP gomex80_run)
+  add_test(NAME driver.gomex80_writes_its_element_extrema
+    COMMAND ${CMAKE_COMMAND} -DFILE=${RUN_DIR}/gomex80.elements.out
+      "-DFILE_MATCH=^CableDyn continuous Hermite-element extrema \\(public order End A -> End B\\)\n|\tMaximumXi\n\\(-\\)\t|\n1\t1024\t[^\t]+\t 1.7021500E\\+002\t"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/check_file.cmake")
+  set_tests_properties(driver.gomex80_writes_its_element_extrema PROPERTIES
+    LABELS integration FIXTURES_REQUIRED gomex80_run)
   cabledyn_driver_test(driver.gomex80_power_cable_heave_runs "${SHARED_DECKS}" 0
     ARGS lozon_gomex80_power_cable_motion.dat ${RUN_DIR}/gomex80_heave
     STDOUT "Dynamic simulation: 720 step|Finite-EI recovery: [0-9]+ interval\\(s\\) subdivided, largest subdivision [0-9]+|Tensile monitor:|converged run written to"

@@ -19,7 +19,8 @@ void CableDyn_CheckpointSize(void* handle, int64_t* n_bytes, int* err_stat) {
   const char* const function = "CableDyn_CheckpointSize";
   *err_stat = cabledyn::capi::entry(handle, function, Needs::kModel, [&](Handle& h) {
     if (n_bytes == nullptr) throw InputError(function, "n_bytes", "is NULL");
-    *n_bytes = static_cast<int64_t>(cabledyn::model::checkpoint_size(*h.session->model));
+    *n_bytes = static_cast<int64_t>(h.session->raw ? h.session->raw->record_size()
+                                                    : cabledyn::model::checkpoint_size(*h.session->model));
     return CD_C_OK;
   });
   if (*err_stat != CD_C_OK && n_bytes != nullptr) *n_bytes = 0;
@@ -28,11 +29,11 @@ void CableDyn_CheckpointSize(void* handle, int64_t* n_bytes, int* err_stat) {
 void CableDyn_Checkpoint(void* handle, unsigned char* buffer, int64_t buffer_len, int* err_stat) {
   const char* const function = "CableDyn_Checkpoint";
   *err_stat = cabledyn::capi::entry(handle, function, Needs::kModel, [&](Handle& h) {
-    const cabledyn::model::Model& model = *h.session->model;
-    cabledyn::capi::require_size(buffer_len, static_cast<long long>(cabledyn::model::checkpoint_size(model)), function,
-                                 "buffer_len", "CableDyn_CheckpointSize");
+    const auto* raw = h.session->raw.get();
+    const long long size = static_cast<long long>(raw ? raw->record_size() : cabledyn::model::checkpoint_size(*h.session->model));
+    cabledyn::capi::require_size(buffer_len, size, function, "buffer_len", "CableDyn_CheckpointSize");
     cabledyn::capi::require_array(buffer, buffer_len, function, "buffer");
-    const std::vector<std::uint8_t> record = cabledyn::model::save_state(model);
+    const std::vector<std::uint8_t> record = raw ? raw->save() : cabledyn::model::save_state(*h.session->model);
     std::memcpy(buffer, record.data(), record.size());
     return CD_C_OK;
   });
@@ -43,8 +44,11 @@ void CableDyn_Restore(void* handle, const unsigned char* buffer, int64_t buffer_
   *err_stat = cabledyn::capi::entry(handle, function, Needs::kModel, [&](Handle& h) {
     if (buffer_len < 0) throw InputError(function, "buffer_len", "must be >= 0", std::to_string(buffer_len));
     cabledyn::capi::require_array(buffer, buffer_len == 0 ? 1 : buffer_len, function, "buffer");
-    cabledyn::model::restore_state(*h.session->model,
-                                   std::span<const std::uint8_t>(buffer, static_cast<std::size_t>(buffer_len)));
+    const std::span<const std::uint8_t> record(buffer, static_cast<std::size_t>(buffer_len));
+    if (h.session->raw)
+      h.session->raw->restore(record);
+    else
+      cabledyn::model::restore_state(*h.session->model, record);
     return CD_C_OK;
   });
 }

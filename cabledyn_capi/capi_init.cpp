@@ -148,13 +148,33 @@ void check_rho_inf(const char* function, double rho_inf) {
     throw InputError(function, "rho_inf", "must be in [0, 1]", cabledyn::format_value(rho_inf));
 }
 
-// The raw-array model is structural only: no gravity, no hydrodynamics, a two-sided law when
-// tension_only is 0. The core's EI = 0 line always carries the deck environment's weight
-// (g > 0) and the tension-only law in its dynamics, so it cannot be built yet.
-[[noreturn]] void refuse_raw_lines(const char* function) {
-  throw InputError(function, "raw-array lines",
-                   "are not supported by this build: its EI = 0 line has no structural-only (gravity-free) "
-                   "mode yet; build the model from a deck with CableDyn_InitDeck");
+// One raw line's arrays (already checked) as the core's 0-based spec.
+cabledyn::dynamics::RawLineSpec raw_line(int n_nodes, int n_elem, const double* q0, const double* v0,
+                                         const int* elem_conn, const double* l0, const double* ea,
+                                         const double* rho_a, const int* fixed_dofs, int n_fixed) {
+  cabledyn::dynamics::RawLineSpec spec;
+  spec.node_count = n_nodes;
+  spec.q0 = Eigen::Map<const Eigen::VectorXd>(q0, 3 * n_nodes);
+  spec.v0 = Eigen::Map<const Eigen::VectorXd>(v0, 3 * n_nodes);
+  for (int e = 0; e < n_elem; ++e) {
+    spec.elements.push_back({elem_conn[2 * e] - 1, elem_conn[2 * e + 1] - 1});
+    spec.unstretched_length.push_back(l0[e]);
+    spec.axial_stiffness.push_back(ea[e]);
+    spec.mass_per_length.push_back(rho_a[e]);
+  }
+  for (int k = 0; k < n_fixed; ++k) spec.prescribed_dofs.push_back(fixed_dofs[k] - 1);
+  return spec;
+}
+
+// The new session replaces the handle's only once the system is built (atomic Init).
+int install_raw(Handle& handle, std::vector<cabledyn::dynamics::RawLineSpec> lines, std::vector<int> map,
+                int tension_only, double rho_inf) {
+  auto session = std::make_unique<cabledyn::capi::Session>();
+  session->raw = std::make_unique<cabledyn::dynamics::RawTrussSystem>(std::move(lines), std::move(map),
+                                                                      tension_only != 0, rho_inf);
+  handle.session = std::move(session);
+  handle.initialized = true;
+  return CD_C_OK;
 }
 
 }  // namespace
@@ -169,11 +189,12 @@ void CableDyn_InitDeck(void* handle, const char* deck_path, int deck_path_len, i
 void CableDyn_InitLine(void* handle, int n_nodes, int n_elem, const double* q0, const double* v0,
                        const int* elem_conn, const double* l0, const double* ea, const double* rho_a,
                        const int* fixed_dofs, int n_fixed, int tension_only, double rho_inf, int* err_stat) {
-  (void)tension_only;
-  *err_stat = cabledyn::capi::entry(handle, "CableDyn_InitLine", Needs::kHandle, [&](Handle&) -> int {
+  *err_stat = cabledyn::capi::entry(handle, "CableDyn_InitLine", Needs::kHandle, [&](Handle& h) -> int {
     check_raw_line("CableDyn_InitLine", n_nodes, n_elem, q0, v0, elem_conn, l0, ea, rho_a, fixed_dofs, n_fixed);
     check_rho_inf("CableDyn_InitLine", rho_inf);
-    refuse_raw_lines("CableDyn_InitLine");
+    std::vector<cabledyn::dynamics::RawLineSpec> lines;
+    lines.push_back(raw_line(n_nodes, n_elem, q0, v0, elem_conn, l0, ea, rho_a, fixed_dofs, n_fixed));
+    return install_raw(h, std::move(lines), {}, tension_only, rho_inf);
   });
 }
 
@@ -181,9 +202,9 @@ void CableDyn_InitLines(void* handle, int n_lines, const int* n_nodes, const int
                         const double* q0, const double* v0, const int* elem_conn, const double* l0,
                         const double* ea, const double* rho_a, const int* fixed_dofs, const int* coupled_map,
                         int n_coupled_map, int tension_only, double rho_inf, int* err_stat) {
-  (void)tension_only;
   const char* const function = "CableDyn_InitLines";
-  *err_stat = cabledyn::capi::entry(handle, function, Needs::kHandle, [&](Handle&) -> int {
+  *err_stat = cabledyn::capi::entry(handle, function, Needs::kHandle, [&](Handle& h) -> int {
+    std::vector<cabledyn::dynamics::RawLineSpec> lines;
     if (n_lines < 1) throw InputError(function, "n_lines", "must be at least 1", std::to_string(n_lines));
     cabledyn::capi::require_array(n_nodes, n_lines, function, "n_nodes");
     cabledyn::capi::require_array(n_elem, n_lines, function, "n_elem");
@@ -203,6 +224,9 @@ void CableDyn_InitLines(void* handle, int n_lines, const int* n_nodes, const int
       check_raw_line(function, n_nodes[i], n_elem[i], q0 + node_offset, v0 + node_offset,
                      elem_conn + 2 * elem_offset, l0 + elem_offset, ea + elem_offset, rho_a + elem_offset,
                      fixed_dofs ? fixed_dofs + fixed_offset : nullptr, n_fixed[i]);
+      lines.push_back(raw_line(n_nodes[i], n_elem[i], q0 + node_offset, v0 + node_offset, elem_conn + 2 * elem_offset,
+                               l0 + elem_offset, ea + elem_offset, rho_a + elem_offset,
+                               fixed_dofs ? fixed_dofs + fixed_offset : nullptr, n_fixed[i]));
       nodes += n_nodes[i];
       elements += n_elem[i];
       fixed += n_fixed[i];
@@ -212,7 +236,14 @@ void CableDyn_InitLines(void* handle, int n_lines, const int* n_nodes, const int
                        std::to_string(n_coupled_map));
     cabledyn::capi::require_array(coupled_map, n_coupled_map, function, "coupled_map");
     check_rho_inf(function, rho_inf);
-    refuse_raw_lines(function);
+    std::vector<int> map;
+    for (int k = 0; k < n_coupled_map; ++k) {
+      if (coupled_map[k] < 1)
+        throw InputError(function, "coupled_map[" + std::to_string(k) + "]", "must be a positive 1-based system DOF",
+                         std::to_string(coupled_map[k]));
+      map.push_back(coupled_map[k] - 1);
+    }
+    return install_raw(h, std::move(lines), std::move(map), tension_only, rho_inf);
   });
 }
 

@@ -40,6 +40,7 @@ void require_index(int index, int count, const char* function, const char* what)
 }
 
 int object_count(const Session& session, int kind, const char* function) {
+  session.require_deck(function);
   switch (kind) {
     case CD_C_OBJ_LINE: return static_cast<int>(session.model->lines().size());
     case CD_C_OBJ_POINT: return session.point_count();
@@ -68,7 +69,7 @@ int CableDyn_NPoints(void* handle, int* err_stat) {
 
 int CableDyn_NLines(void* handle, int* err_stat) {
   return count_query(handle, "CableDyn_NLines", err_stat,
-                     [](const Session& s) { return static_cast<int>(s.model->lines().size()); });
+                     [](const Session& s) { return s.raw ? s.raw->line_count() : static_cast<int>(s.model->lines().size()); });
 }
 
 int CableDyn_NObjects(void* handle, int kind, int* err_stat) {
@@ -103,6 +104,7 @@ void CableDyn_GetLineValues(void* handle, int index, int quantity, double* out, 
   const char* const function = "CableDyn_GetLineValues";
   *err_stat = cabledyn::capi::entry(handle, function, Needs::kModel, [&](Handle& h) {
     const Session& session = *h.session;
+    session.require_deck(function);
     require_index(index, static_cast<int>(session.model->lines().size()), function, "lines");
     const cabledyn::model::LineResult& line = session.model->lines()[session.lines_by_id[index]];
     const int nodes = line.line->node_count();
@@ -140,6 +142,7 @@ void CableDyn_GetPointState(void* handle, int index, double* pos, double* vel, d
   const char* const function = "CableDyn_GetPointState";
   *err_stat = cabledyn::capi::entry(handle, function, Needs::kModel, [&](Handle& h) {
     const Session& session = *h.session;
+    session.require_deck(function);
     require_index(index, session.point_count(), function, "points");
     const cabledyn::model::PointResult& point = session.model->points()[index];
     for (const Eigen::Vector3d* v : {&point.motion.position, &point.motion.velocity, &point.force})
@@ -183,6 +186,7 @@ void CableDyn_EvalChannel(void* handle, const char* token, int token_len, double
     if (text.empty()) throw InputError(function, "token", "is empty");
     if (text.size() > kMaxTokenLength)
       throw InputError(function, "token", "is longer than 64 characters", std::to_string(text.size()));
+    h.session->require_deck(function);
     const cabledyn::model::Model& model = *h.session->model;
     const cabledyn::io::ChannelSpec channel = cabledyn::io::parse_channel(text, 0, cabledyn::model::output_catalog(model));
     cabledyn::model::require_evaluable(std::span(&channel, 1));

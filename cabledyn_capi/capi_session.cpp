@@ -88,4 +88,11 @@ void coupled_loads(Session& session, double* loads) {
   require_finite_output(loads, n, "coupled loads", "coupled_loads");
 }
 
+void Session::require_deck(const char* function) const {
+  if (!model)
+    throw InputError(function, "handle",
+                     "was initialised from raw arrays (CableDyn_InitLine/InitLines): it has no deck points, "
+                     "channels or objects; this call needs CableDyn_InitDeck");
+}
+
 }  // namespace cabledyn::capi

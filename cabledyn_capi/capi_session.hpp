@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cabledyn_core/deck/deck.hpp"
+#include "cabledyn_core/dynamics/raw_truss.hpp"
 #include "cabledyn_core/env/host_fluid.hpp"
 #include "cabledyn_core/model/model.hpp"
 
@@ -18,7 +19,11 @@ struct Deck;
 namespace cabledyn::capi {
 
 struct Session {
+  /// A deck model (CableDyn_InitDeck), or null on a raw-array handle.
   std::unique_ptr<model::Model> model;
+  /// The structural-only lines of CableDyn_InitLine / CableDyn_InitLines, or null on a deck
+  /// handle. Exactly one of model and raw is set.
+  std::unique_ptr<dynamics::RawTrussSystem> raw;
   /// Point index (into model->points()) of each coupled xyz block, in block order.
   std::vector<int> coupled_points;
   /// Block of each point, or -1 for a point no line end is attached to.
@@ -30,8 +35,13 @@ struct Session {
   env::HostFluidField point_fluid;
   double fluid_density{0.0};
 
-  int coupled_dof_count() const noexcept { return 3 * static_cast<int>(coupled_points.size()); }
-  int point_count() const noexcept { return static_cast<int>(model->points().size()); }
+  int coupled_dof_count() const noexcept {
+    return raw ? raw->coupled_dof_count() : 3 * static_cast<int>(coupled_points.size());
+  }
+  /// Raw-array handles have no deck points.
+  int point_count() const noexcept { return raw ? 0 : static_cast<int>(model->points().size()); }
+  /// Throws InputError unless the handle holds a deck model (what `function` reads).
+  void require_deck(const char* function) const;
 };
 
 /// Throws InputError naming the deck line for deck content no host-coupled face runs (the

@@ -36,6 +36,10 @@ void CableDyn_UpdateStates(void* handle, const double* q_coupled, const double* 
   const char* const function = "CableDyn_UpdateStates";
   *err_stat = cabledyn::capi::entry(handle, function, Needs::kModel, [&](Handle& h) {
     check_motion(*h.session, q_coupled, v_coupled, a_coupled, n_coupled_dof, function);
+    if (h.session->raw) {
+      h.session->raw->update_states(q_coupled, v_coupled, a_coupled);  // atomic
+      return CD_C_OK;
+    }
     cabledyn::capi::apply_coupled_motion(*h.session, q_coupled, v_coupled, a_coupled);
     return CD_C_OK;
   });
@@ -47,6 +51,7 @@ void CableDyn_UpdatePointFluidFields(void* handle, const double* fluid_velocity,
   const char* const function = "CableDyn_UpdatePointFluidFields";
   *err_stat = cabledyn::capi::entry(handle, function, Needs::kModel, [&](Handle& h) {
     Session& session = *h.session;
+    session.require_deck(function);  // raw-array handles have no point system
     cabledyn::capi::require_size(n_point, session.point_count(), function, "n_point", "CableDyn_NPoints");
     cabledyn::capi::require_array(fluid_velocity, 3LL * n_point, function, "fluid_velocity");
     cabledyn::capi::require_array(fluid_acceleration, 3LL * n_point, function, "fluid_acceleration");
@@ -84,6 +89,14 @@ void CableDyn_Step(void* handle, double dt, const double* q_coupled, const doubl
     if (!(std::isfinite(dt) && dt > 0.0))
       throw InputError(function, "dt", "must be finite and > 0", cabledyn::format_value(dt));
     check_motion(session, q_coupled, v_coupled, a_coupled, n_coupled_dof, function);
+    if (session.raw) {
+      // Commits every line or none (a hard failure throws before anything changes).
+      const cabledyn::dynamics::RawStepReport report = session.raw->step(dt, q_coupled, v_coupled, a_coupled);
+      *converged = report.converged;
+      *stalled = report.stalled;
+      *n_iter = report.max_iterations;
+      return CD_C_OK;
+    }
     cabledyn::model::Model& model = *session.model;
     cabledyn::model::HostMotion& motion = model.host_motion();
     for (std::size_t block = 0; block < session.coupled_points.size(); ++block) {
@@ -117,7 +130,12 @@ void CableDyn_CalcOutput(void* handle, double* coupled_loads, int n_coupled_dof,
     cabledyn::capi::require_array(coupled_loads, n_coupled_dof, function, "coupled_loads");
     std::fill(coupled_loads, coupled_loads + n_coupled_dof, 0.0);
     try {
-      cabledyn::capi::coupled_loads(session, coupled_loads);
+      if (session.raw) {
+        session.raw->loads(coupled_loads);
+        cabledyn::capi::require_finite_output(coupled_loads, n_coupled_dof, function, "coupled_loads");
+      } else {
+        cabledyn::capi::coupled_loads(session, coupled_loads);
+      }
     } catch (...) {
       std::fill(coupled_loads, coupled_loads + n_coupled_dof, 0.0);
       throw;
@@ -148,6 +166,20 @@ void CableDyn_CalcOutputDerivatives(void* handle, const double* q_coupled, const
       for (double* block : blocks) std::fill(block, block + nn, 0.0);
     };
     clear();
+    if (session.raw) {
+      try {
+        session.raw->update_states(q_coupled, v_coupled, a_coupled);  // the operating point becomes the state
+        session.raw->loads(coupled_loads);
+        session.raw->load_jacobians(dload_dq, dload_dv, dload_da);
+        for (long long k = 0; k < nn; ++k) added_mass[k] = -dload_da[k];
+        cabledyn::capi::require_finite_output(coupled_loads, n, function, "coupled_loads");
+        for (int k = 0; k < 4; ++k) cabledyn::capi::require_finite_output(blocks[k], nn, function, names[k]);
+      } catch (...) {
+        clear();
+        throw;
+      }
+      return CD_C_OK;
+    }
     // Per-line condensation holds each line's ends: exact only when no end is a free point.
     for (const auto& point : session.model->spec().points)
       if (point.kind == cabledyn::model::PointKind::kFree)
@@ -196,6 +228,10 @@ void CableDyn_GetCoupledMotion(void* handle, double* q_coupled, double* v_couple
     cabledyn::capi::require_array(q_coupled, n, function, "q_coupled");
     cabledyn::capi::require_array(v_coupled, n, function, "v_coupled");
     cabledyn::capi::require_array(a_coupled, n, function, "a_coupled");
+    if (session.raw) {
+      session.raw->coupled_motion(q_coupled, v_coupled, a_coupled);
+      return CD_C_OK;
+    }
     const cabledyn::model::HostMotion& motion = session.model->host_motion();
     for (std::size_t block = 0; block < session.coupled_points.size(); ++block) {
       const cabledyn::dynamics::EndMotion& m = motion.current(static_cast<std::size_t>(session.coupled_points[block]));

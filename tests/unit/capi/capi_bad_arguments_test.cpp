@@ -105,7 +105,7 @@ TEST(CapiBadArguments, BadDecksAreRefusedAndKeepThePreviousModel) {
   // The previous model is kept.
   EXPECT_TRUE(CableDyn_IsInitialized(h.get()));
   EXPECT_EQ(CableDyn_NCoupledDOF(h.get(), &s), 18);
-  // Raw-array lines are refused by name after their argument checks.
+  // Raw-array arguments are checked; a bad call keeps the previous model.
   const double q0[6] = {0, 0, 0, 1, 0, 0}, v0[6] = {0}, one[1] = {1.0};
   const int conn[2] = {1, 2}, fixed[6] = {1, 2, 3, 4, 5, 6}, bad_conn[2] = {1, 3};
   CableDyn_InitLine(h.get(), 2, 1, q0, v0, bad_conn, one, one, one, fixed, 6, 1, 0.8, &s);
@@ -113,9 +113,6 @@ TEST(CapiBadArguments, BadDecksAreRefusedAndKeepThePreviousModel) {
   EXPECT_NE(h.last_error().find("elem_conn[1]"), std::string::npos) << h.last_error();
   CableDyn_InitLine(h.get(), 2, 1, q0, v0, conn, one, one, one, fixed, 6, 1, 1.5, &s);
   EXPECT_NE(h.last_error().find("rho_inf"), std::string::npos) << h.last_error();
-  CableDyn_InitLine(h.get(), 2, 1, q0, v0, conn, one, one, one, fixed, 6, 1, 0.8, &s);
-  EXPECT_EQ(s, CD_C_BAD_INPUT);
-  EXPECT_NE(h.last_error().find("not supported by this build"), std::string::npos) << h.last_error();
   const int n_nodes[1] = {2}, n_elem[1] = {1}, n_fixed[1] = {6};
   CableDyn_InitLines(h.get(), 1, n_nodes, n_elem, n_fixed, q0, v0, conn, one, one, one, fixed, nullptr, 5, 1, 0.8, &s);
   EXPECT_EQ(s, CD_C_BAD_INPUT);

@@ -7,6 +7,7 @@ add_library(cabledyn SHARED
   capi_init.cpp
   capi_step.cpp
   capi_queries.cpp
+  capi_channels.cpp
   capi_checkpoint.cpp
   # The MoorDyn v2 face (include/cabledyn/moordyn/).
   moordyn_system.cpp

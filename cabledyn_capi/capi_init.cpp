@@ -90,7 +90,9 @@ int init_deck(Handle& handle, const char* deck_path, int deck_path_len) {
   // file is written.
   std::vector<cabledyn::io::ChannelToken> tokens;
   for (const auto& channel : deck.outputs) tokens.push_back({channel.name, channel.line});
-  cabledyn::model::require_evaluable(cabledyn::io::parse_channels(tokens, cabledyn::model::output_catalog(*model)));
+  std::vector<cabledyn::io::ChannelSpec> channels =
+      cabledyn::io::parse_channels(tokens, cabledyn::model::output_catalog(*model));
+  cabledyn::model::require_evaluable(channels);
 
   std::vector<Eigen::Vector3d> positions;
   for (const auto& point : model->spec().points) positions.push_back(point.position);
@@ -98,7 +100,9 @@ int init_deck(Handle& handle, const char* deck_path, int deck_path_len) {
   model->set_commit_unconverged(true);
   model->solve_statics();
   model->start_dynamics();
-  handle.session = cabledyn::capi::make_session(std::move(model));
+  std::unique_ptr<cabledyn::capi::Session> session = cabledyn::capi::make_session(std::move(model));
+  session->channels = std::move(channels);
+  handle.session = std::move(session);
   handle.initialized = true;
   return CD_C_OK;
 }

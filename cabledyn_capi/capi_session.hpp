@@ -10,6 +10,7 @@
 #include "cabledyn_core/deck/deck.hpp"
 #include "cabledyn_core/dynamics/raw_truss.hpp"
 #include "cabledyn_core/env/host_fluid.hpp"
+#include "cabledyn_core/io/channels.hpp"
 #include "cabledyn_core/model/model.hpp"
 
 namespace cabledyn::deck {
@@ -34,6 +35,8 @@ struct Session {
   /// and their density (0: point hydrodynamics off).
   env::HostFluidField point_fluid;
   double fluid_density{0.0};
+  /// The deck's OUTPUTS channels, deck order (CableDyn_CalcOutputChannels).
+  std::vector<io::ChannelSpec> channels;
 
   int coupled_dof_count() const noexcept {
     return raw ? raw->coupled_dof_count() : 3 * static_cast<int>(coupled_points.size());

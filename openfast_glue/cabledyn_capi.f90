@@ -31,6 +31,7 @@ module cabledyn_capi
   public :: CableDyn_GetObjectInfo, CableDyn_GetLineValues, CableDyn_GetPointState
   public :: CableDyn_GetBodyState, CableDyn_GetRodState, CableDyn_EvalChannel
   public :: CableDyn_CheckpointSize, CableDyn_Checkpoint, CableDyn_Restore
+  public :: CableDyn_NOutputChannels, CableDyn_GetOutputChannelInfo, CableDyn_CalcOutputChannels
   public :: cabledyn_last_error, cabledyn_check, cabledyn_init_deck
 
   interface
@@ -229,6 +230,28 @@ module cabledyn_capi
       type(c_ptr), value :: handle
       integer(c_int8_t), intent(in) :: buffer(*)
       integer(c_int64_t), value :: buffer_len
+      integer(c_int), intent(out) :: err_stat
+    end subroutine
+    ! Output channels (ABI 1.3).
+    function CableDyn_NOutputChannels(handle, err_stat) result(n) bind(C, name="CableDyn_NOutputChannels")
+      import :: c_ptr, c_int
+      type(c_ptr), value :: handle
+      integer(c_int), intent(out) :: err_stat
+      integer(c_int) :: n
+    end function
+    subroutine CableDyn_GetOutputChannelInfo(handle, index, name, name_len, unit, unit_len, err_stat) &
+        bind(C, name="CableDyn_GetOutputChannelInfo")
+      import :: c_ptr, c_char, c_int
+      type(c_ptr), value :: handle
+      integer(c_int), value :: index, name_len, unit_len
+      character(kind=c_char), intent(out) :: name(*), unit(*)
+      integer(c_int), intent(out) :: err_stat
+    end subroutine
+    subroutine CableDyn_CalcOutputChannels(handle, values, n_values, err_stat) bind(C, name="CableDyn_CalcOutputChannels")
+      import :: c_ptr, c_int, c_double
+      type(c_ptr), value :: handle
+      real(c_double), intent(out) :: values(*)
+      integer(c_int), value :: n_values
       integer(c_int), intent(out) :: err_stat
     end subroutine
   end interface

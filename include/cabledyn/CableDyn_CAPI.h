@@ -35,7 +35,7 @@ extern "C" {
 #define CABLEDYN_CAPI_VERSION_MINOR 1
 #define CABLEDYN_CAPI_VERSION_PATCH 0
 #define CABLEDYN_CAPI_ABI_VERSION 1
-#define CABLEDYN_CAPI_ABI_MINOR 2
+#define CABLEDYN_CAPI_ABI_MINOR 3
 
 /** Status codes written to *err_stat. */
 #define CD_C_OK 0              /**< success */
@@ -248,6 +248,22 @@ CABLEDYN_API void CableDyn_Checkpoint(void *handle, unsigned char *buffer, int64
  */
 CABLEDYN_API void CableDyn_Restore(void *handle, const unsigned char *buffer, int64_t buffer_len,
                                    int *err_stat);
+
+/* ---- Output channels (ABI 1.3; check CableDyn_GetAbiMinor() >= 3). The deck's OUTPUTS
+ * channels in deck order, as a host writes them beside its own (OpenFAST's WriteOutput).
+ * Raw-array handles have none. ---- */
+
+/** Number of OUTPUTS channels of the deck. */
+CABLEDYN_API int CableDyn_NOutputChannels(void *handle, int *err_stat);
+/** Channel index (0-based): its token as written in the deck and its unit as OpenFAST writes
+ *  units, e.g. "(N)", "(m/s2)"; both NUL-terminated, truncated to len - 1 (NULL skips). */
+CABLEDYN_API void CableDyn_GetOutputChannelInfo(void *handle, int index, char *name,
+                                                int name_len, char *unit, int unit_len,
+                                                int *err_stat);
+/** Every channel's value at the committed state; n_values must equal CableDyn_NOutputChannels.
+ *  A non-finite value is CD_C_SOLVE_FAIL (values zeroed). */
+CABLEDYN_API void CableDyn_CalcOutputChannels(void *handle, double *values, int n_values,
+                                              int *err_stat);
 
 #ifdef __cplusplus
 }

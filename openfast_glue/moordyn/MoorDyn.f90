@@ -45,7 +45,7 @@ contains
     type(cd_md_core) :: core
     type(cd_md_host) :: host
     integer(c_int8_t), allocatable :: bytes(:)
-    integer :: status
+    integer :: status, k
     character(len=:), allocatable :: message
     integer(IntKi) :: ErrStat2
     character(ErrMsgLen) :: ErrMsg2
@@ -90,8 +90,18 @@ contains
 
     call interface_meshes(core, u, y, ErrStat2, ErrMsg2); if (Failed()) return
     allocate(u%DeltaL(0), u%DeltaLdot(0), InitOut%CableCChanRqst(0))
-    p%NumOuts = 0
-    allocate(y%WriteOutput(0), InitOut%WriteOutputHdr(0), InitOut%WriteOutputUnt(0))
+    ! The deck's OUTPUTS channels are the module's WriteOutput, in deck order (OpenFAST writes
+    ! them to its .out beside the other modules'); names and units as CableDyn reports them.
+    p%NumOuts = cd_md_channel_count(core)
+    allocate(y%WriteOutput(p%NumOuts), InitOut%WriteOutputHdr(p%NumOuts), InitOut%WriteOutputUnt(p%NumOuts))
+    y%WriteOutput = 0.0_ReKi
+    do k = 1, p%NumOuts
+      call cd_md_channel_info(core, k, InitOut%WriteOutputHdr(k), InitOut%WriteOutputUnt(k), status, message)
+      if (status /= CD_MD_OK) then
+        call SetErrStat(ErrID_Fatal, message, ErrStat, ErrMsg, "MD_Init")
+        return
+      end if
+    end do
     allocate(m%dxdt_lin%states(0))
     xd%dummy = 0
     z%dummy = 0
@@ -150,6 +160,7 @@ contains
     character(*), intent(inout) :: ErrMsg
     integer(c_int8_t), allocatable :: bytes(:)
     real(c_double) :: force(3), moment(3)
+    real(c_double), allocatable :: channels(:)
     integer :: status, slot
     character(len=:), allocatable :: message
 
@@ -163,6 +174,15 @@ contains
     if (status >= CD_MD_SEVERE) return
     y%CoupledLoads(1)%Force(:, 1) = real(force, ReKi)
     y%CoupledLoads(1)%Moment(:, 1) = real(moment, ReKi)
+    if (size(y%WriteOutput) > 0) then
+      allocate(channels(size(y%WriteOutput)))
+      call cd_md_channel_values(cores(slot), channels, status, message)
+      if (status /= CD_MD_OK) then
+        call SetErrStat(ErrID_Fatal, message, ErrStat, ErrMsg, "MD_CalcOutput")
+        return
+      end if
+      y%WriteOutput = real(channels, ReKi)
+    end if
   end subroutine
 
   !> CableDyn's state is not a vector of node positions and velocities: no continuous state is

@@ -18,7 +18,7 @@
 !> file without calling Init) rebuilds it from the run deck it keeps.
 module cabledyn_md_core
   use, intrinsic :: iso_c_binding, only: c_ptr, c_null_ptr, c_int, c_int8_t, c_int64_t, c_double, &
-                                         c_bool, c_associated
+                                         c_bool, c_associated, c_char, c_null_char
   use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
   use cabledyn_capi
   use cabledyn_md_kinematics
@@ -62,6 +62,7 @@ module cabledyn_md_core
 
   public :: cd_md_init, cd_md_update_states, cd_md_calc_output, cd_md_jacobian_input, cd_md_end
   public :: cd_md_committed_step, cd_md_state_to_values, cd_md_values_to_state
+  public :: cd_md_channel_count, cd_md_channel_info, cd_md_channel_values
 
   ! The handles this process created, with their tokens: a core restored from a checkpoint file
   ! carries a handle value from another process, which must never be used.
@@ -238,6 +239,70 @@ contains
       return
     end if
     call platform_loads(core, rot, loads, force, moment)
+    err_stat = CD_MD_OK
+  end subroutine
+
+  !> The deck's OUTPUTS channels (OpenFAST's WriteOutput): how many.
+  integer function cd_md_channel_count(core)
+    type(cd_md_core), intent(in) :: core
+    integer(c_int) :: status
+    cd_md_channel_count = CableDyn_NOutputChannels(core%handle, status)
+    if (status /= CD_C_OK) cd_md_channel_count = 0
+  end function
+
+  !> Channel k (1-based): its deck token and OpenFAST unit label, blank-padded to the lengths of
+  !> name and unit (truncated if longer: OpenFAST's ChanLen is 20).
+  subroutine cd_md_channel_info(core, k, name, unit, err_stat, err_msg)
+    type(cd_md_core), intent(in) :: core
+    integer, intent(in) :: k
+    character(len=*), intent(out) :: name, unit
+    integer, intent(out) :: err_stat
+    character(len=:), allocatable, intent(out) :: err_msg
+    character(kind=c_char) :: name_c(65), unit_c(17)
+    integer(c_int) :: status
+    err_stat = CD_MD_FATAL
+    err_msg = ""
+    call CableDyn_GetOutputChannelInfo(core%handle, int(k - 1, c_int), name_c, 65_c_int, unit_c, 17_c_int, status)
+    if (status /= CD_C_OK) then
+      err_msg = "CableDyn output channel " // int_text(k) // ": " // cabledyn_last_error(core%handle)
+      return
+    end if
+    name = c_text(name_c)
+    unit = c_text(unit_c)
+    err_stat = CD_MD_OK
+  contains
+    function c_text(buffer) result(text)
+      character(kind=c_char), intent(in) :: buffer(:)
+      character(len=:), allocatable :: text
+      integer :: n
+      n = 0
+      do while (n < size(buffer))
+        if (buffer(n + 1) == c_null_char) exit
+        n = n + 1
+      end do
+      allocate(character(len=n) :: text)
+      text = transfer(buffer(1:n), text)
+    end function
+  end subroutine
+
+  !> Every channel's value at the state the last cd_md_calc_output evaluated (call it first).
+  subroutine cd_md_channel_values(core, values, err_stat, err_msg)
+    type(cd_md_core), intent(in) :: core
+    real(dp), intent(out) :: values(:)
+    integer, intent(out) :: err_stat
+    character(len=:), allocatable, intent(out) :: err_msg
+    real(c_double), allocatable :: buffer(:)
+    integer(c_int) :: status
+    err_stat = CD_MD_FATAL
+    err_msg = ""
+    values = 0
+    allocate(buffer(size(values)))
+    call CableDyn_CalcOutputChannels(core%handle, buffer, int(size(values), c_int), status)
+    if (status /= CD_C_OK) then
+      err_msg = "CableDyn output channels: " // cabledyn_last_error(core%handle)
+      return
+    end if
+    values = buffer
     err_stat = CD_MD_OK
   end subroutine
 

@@ -33,6 +33,7 @@ program md_core_replay_test
   call test_jacobian()
   call test_refusals()
   call test_state_as_values()
+  call test_channels()
 
   if (failures > 0) then
     write (*, '(i0, a)') failures, " check(s) failed"
@@ -240,6 +241,47 @@ contains
 
   ! ---- OpenFAST's sequence: init, CalcOutput(t0), then per step a predictor UpdateStates/
   ! CalcOutput and a correction (state copied back, step re-run) ------------------------------
+  !> The deck's OUTPUTS channels for OpenFAST's WriteOutput: names and units in deck order, and
+  !> FairTen1 at t0 equal to the magnitude of the direct ABI's load at line 1's fairlead block
+  !> (an independent path: the coupled loads, at rest, carry no end inertia).
+  subroutine test_channels()
+    type(cd_md_core) :: core
+    integer(c_int8_t), allocatable :: x(:)
+    real(dp) :: force(3), moment(3), values(6), fairlead
+    real(dp), allocatable :: q(:), v(:), a(:), loads(:)
+    character(len=20) :: name, unit
+    type(c_ptr) :: direct
+    integer(c_int) :: status, n
+    integer :: err_stat
+    character(len=:), allocatable :: err_msg
+
+    call cd_md_init(core, trim(deck), host_settings(0.1_dp, 3.0_dp), x, err_stat, err_msg)
+    call check(err_stat == CD_MD_OK, "channels: init: " // err_msg)
+    if (err_stat /= CD_MD_OK) return
+    call check(cd_md_channel_count(core) == 6, "channels: the deck's six OUTPUTS channels")
+    call cd_md_channel_info(core, 1, name, unit, err_stat, err_msg)
+    call check(err_stat == CD_MD_OK .and. name == "FairTen1" .and. unit == "(N)", "channels: FairTen1 (N) first")
+    call cd_md_channel_info(core, 5, name, unit, err_stat, err_msg)
+    call check(err_stat == CD_MD_OK .and. name == "FairIncl1" .and. unit == "(deg)", "channels: FairIncl1 (deg) fifth")
+    call cd_md_channel_info(core, 7, name, unit, err_stat, err_msg)
+    call check(err_stat /= CD_MD_OK .and. index(err_msg, "out of range") > 0, "channels: index 7 refused by name")
+    call cd_md_calc_output(core, 0.0_dp, platform_motion(0.0_dp), x, force, moment, err_stat, err_msg)
+    call cd_md_channel_values(core, values, err_stat, err_msg)
+    call check(err_stat == CD_MD_OK, "channels: values: " // err_msg)
+
+    direct = c_null_ptr
+    call CableDyn_Create(direct, status)
+    call cabledyn_init_deck(direct, trim(deck), status)
+    n = CableDyn_NCoupledDOF(direct, status)
+    allocate(q(n), v(n), a(n), loads(n))
+    call CableDyn_CalcOutput(direct, loads, n, status)
+    fairlead = norm2(loads(3 * fairlead_blocks(1) - 2:3 * fairlead_blocks(1)))
+    write (*, '(a, es16.9, a, es16.9, a)') "channels: FairTen1 ", values(1), " N, direct fairlead load ", fairlead, " N"
+    call check(abs(values(1) - fairlead) <= 1.0e-9_dp * fairlead, "channels: FairTen1 is the fairlead load at t0")
+    call CableDyn_Close(direct, status)
+    call cd_md_end(core)
+  end subroutine
+
   subroutine test_replay(interp_order, dt_glue)
     integer, intent(in) :: interp_order
     real(dp), intent(in) :: dt_glue

@@ -88,6 +88,10 @@ std::string fixed(double value, int digits) {
   return buffer;
 }
 
+// Simulated over wall time: whole numbers from 10 up, two decimals below (a run slower than
+// real time reads 0.17x, not 0x).
+std::string real_time_ratio(double ratio) { return fixed(ratio, ratio >= 10.0 ? 0 : 2); }
+
 std::string e_format(double value) { return io::format_es(value == 0.0 ? 0.0 : value, 13, 5, 3); }
 
 // The console's line of one line's fairlead state: the force on End A and the tangent there.
@@ -398,7 +402,7 @@ int run_deck(const std::string& deck_path, const std::string& out_root, std::ost
         << fixed(static_cast<double>(iterations) / static_cast<double>(std::max(steps, 1L)) /
                      static_cast<double>(std::max<std::size_t>(line_count, 1)), 2)
         << " Newton iterations per line step, wall " << fixed(wall, 2) << " s ("
-        << fixed(t_max / std::max(wall, 1e-9), 0) << "x real time).\n";
+        << real_time_ratio(t_max / std::max(wall, 1e-9)) << "x real time).\n";
     out << kDriver << ": converged run written to " << io::main_output_path(out_root) << "\n";
     return 0;
   } catch (const AdmissibilityError& error) {  // non-finite output, degenerate geometry

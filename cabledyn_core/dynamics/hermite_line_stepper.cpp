@@ -93,6 +93,8 @@ HermiteLineStepper::HermiteLineStepper(const line::HermiteLine& line, Generalise
   correction_.setZero(free_);
   fluid_ = fluid;
   load_options_.fluid = fluid;
+  // With a fluid the line has a free surface: the part above it loses its buoyancy.
+  load_options_.buoyancy_recovery = fluid != nullptr;
   step_mass_.resize(line.element_count());
   tributary_.assign(line.node_count(), 0.0);
   const auto& elements = line.elements();
@@ -188,7 +190,6 @@ void HermiteLineStepper::initialize(HermiteLineState& state, const EndMotions& e
     state.a.segment<3>(slot) = 2.0 * rate * d.rate + s * d.acceleration;
   }
   load_options_.time = t;
-  line_.require_submerged(state.q, load_options_);
   line_.evaluate_dynamic(state.q, state.v, load_options_, state.force, nullptr, dofs_, {});
   begin_step(state, t);
   // M_ff a_f = -(r_f + M_fp a_p): the free accelerations balance the forces at t.
@@ -491,8 +492,6 @@ HermiteAdvanceReport HermiteLineStepper::advance(HermiteLineState& state, double
   report.iterations = outcome.iterations;
   report.residual_norm = outcome.residual_norm;
   if (outcome.converged && !needs_subdivision(state, next)) {
-    load_options_.time = t + dt;
-    line_.require_submerged(next.q, load_options_);
     audit_tension(next, t + dt);
     state = next;
     report.converged = true;
@@ -527,8 +526,6 @@ HermiteAdvanceReport HermiteLineStepper::advance(HermiteLineState& state, double
       if (completed) std::swap(current, trial);
     }
     if (completed) {
-      load_options_.time = t + dt;
-      line_.require_submerged(current.q, load_options_);
       audit_tension(current, t + dt);
       state = current;
       report.converged = true;

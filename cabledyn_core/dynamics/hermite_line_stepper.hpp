@@ -79,7 +79,8 @@ struct HermiteAdvanceReport {
 
 class HermiteLineStepper {
  public:
-  /// fluid: the field of the drag, fluid inertia and added mass (null: none of them).
+  /// fluid: the field of the drag, fluid inertia and added mass and the free surface of the
+  /// buoyancy recovery (null: none of them, the submerged weight on the whole line).
   HermiteLineStepper(const line::HermiteLine& line, GeneralisedAlpha scheme,
                      HermiteStepperSettings settings, const env::FluidField* fluid = nullptr);
 

@@ -3,9 +3,8 @@
 // paragraph of "Buoyancy and wetting": a Gauss point above the local surface carries no load;
 // the consistent added mass int N^T m_a N ds is evaluated at the start of each step and held.
 //
-// The surface-piercing element's exact buoyancy recovery (waterline crossings of the cubic
-// height) is not built: evaluate_hermite_hydro reports whether any centreline point of the
-// element is above the surface, and the line refuses such a state by name.
+// The buoyancy lost by the part of a surface-piercing element above the surface is not a
+// Morison load: line/hermite_waterline recovers it exactly over the dry intervals.
 #pragma once
 
 #include <array>

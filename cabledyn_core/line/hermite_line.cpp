@@ -13,6 +13,18 @@ namespace cabledyn::line {
 namespace {
 
 // The element's parameters with EI scaled by the continuation factor.
+// The element's vertical DOFs [r1z, m1z, r2z, m2z] among its 12.
+constexpr std::array<int, 4> kVertical{2, 5, 8, 11};
+
+void add_vertical(Vec12& into, const Eigen::Vector4d& load, double scale) {
+  for (int i = 0; i < 4; ++i) into[kVertical[i]] += scale * load[i];
+}
+
+void add_vertical(Mat12& into, const Eigen::Matrix4d& block, double scale) {
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) into(kVertical[i], kVertical[j]) += scale * block(i, j);
+}
+
 HermiteElementParams scaled(const HermiteElementParams& params, double bending_factor) {
   HermiteElementParams out = params;
   out.bending_stiffness *= bending_factor;
@@ -62,6 +74,7 @@ HermiteLine::HermiteLine(std::string name, const std::vector<HermiteSection>& se
     data.submerged_weight =
         (type.mass_per_length - environment_.water_density * area) * environment_.gravity;
     data.diameter = type.diameter;
+    data.buoyancy_per_length = environment_.water_density * area * environment_.gravity;
     data.hydro = {type.diameter, type.cd_normal, type.cd_tangential, type.ca_normal, type.ca_tangential};
     data.section = static_cast<int>(s);
     for (int k = 0; k < section.segments; ++k) {
@@ -136,9 +149,16 @@ void HermiteLine::evaluate_static(const Eigen::VectorXd& q, const HermiteStaticO
     const HermiteElementForces forces =
         evaluate_hermite_element(scaled(element.params, options.bending_factor), qe, no_velocity);
     const Eigen::Vector3d weight(0.0, 0.0, -options.load_factor * element.submerged_weight);
-    residual.segment<12>(6 * e) +=
-        forces.internal_force - hermite_uniform_load(element.params.unstretched_length, weight);
-    if (tangent) dof_map.add_element_block(*tangent, forces.stiffness, e);
+    Vec12 r = forces.internal_force - hermite_uniform_load(element.params.unstretched_length, weight);
+    Mat12 block = forces.stiffness;
+    if (options.buoyancy_recovery && element.buoyancy_per_length > 0.0) {
+      // The buoyancy lost above the surface: a downward load, so f_ext loses it.
+      const WaterlineRecovery recovery = waterline(qe, e, surface_at(qe, e, options));
+      add_vertical(r, recovery.load, options.load_factor);
+      add_vertical(block, recovery.stiffness, options.load_factor);
+    }
+    residual.segment<12>(6 * e) += r;
+    if (tangent) dof_map.add_element_block(*tangent, block, e);
   }
   if (environment_.has_seabed()) {
     for (int i = 0; i < node_count(); ++i) {
@@ -169,15 +189,26 @@ void HermiteLine::evaluate_dynamic(const Eigen::VectorXd& q, const Eigen::Vector
     force.segment<12>(6 * e) +=
         forces.internal_force - hermite_uniform_load(element.params.unstretched_length, weight);
     if (tangent) block = weights.stiffness * forces.stiffness + weights.damping * forces.damping;
+    const Vec12 qe = element_dofs(q, e);
+    std::array<double, 3> surface{0.0, 0.0, 0.0};
     if (options.fluid) {
-      const Vec12 qe = element_dofs(q, e);
       const auto points = hermite_hydro_points(qe, element.params.unstretched_length);
       std::array<env::FluidSample, kHermiteHydroPoints> samples;
-      for (int g = 0; g < kHermiteHydroPoints; ++g) samples[g] = options.fluid->sample(points[g], options.time);
+      for (int g = 0; g < kHermiteHydroPoints; ++g) {
+        samples[g] = options.fluid->sample(points[g], options.time);
+        surface[g] = samples[g].surface_z;
+      }
       const HermiteHydroLoads hydro = evaluate_hermite_hydro(
           element.hydro, environment_.water_density, element.params.unstretched_length, qe, element_dofs(v, e), samples);
       force.segment<12>(6 * e) -= hydro.force;
       if (tangent) block -= weights.stiffness * hydro.d_force_dq + weights.damping * hydro.d_force_dv;
+    }
+    if (options.buoyancy_recovery && element.buoyancy_per_length > 0.0) {
+      const WaterlineRecovery recovery = waterline(qe, e, surface);
+      Vec12 lost = Vec12::Zero();
+      add_vertical(lost, recovery.load, options.load_factor);
+      force.segment<12>(6 * e) += lost;
+      if (tangent) add_vertical(block, recovery.stiffness, weights.stiffness * options.load_factor);
     }
     if (tangent) dof_map.add_element_block(*tangent, block, e);
   }
@@ -216,17 +247,25 @@ void HermiteLine::step_masses(const Eigen::VectorXd& q, const HermiteStaticOptio
   }
 }
 
-void HermiteLine::require_submerged(const Eigen::VectorXd& q, const HermiteStaticOptions& options) const {
-  if (!options.fluid) return;
-  for (int e = 0; e < element_count(); ++e) {
-    const auto points = hermite_hydro_points(element_dofs(q, e), elements_[e].params.unstretched_length);
-    for (const Eigen::Vector3d& point : points)
-      if (point.z() > options.fluid->sample(point, options.time).surface_z)
-        throw AdmissibilityError(name_, "element " + std::to_string(e + 1) + " at t = " + format_value(options.time),
-                                 "pierces the free surface: the Hermite buoyancy recovery over dry intervals is "
-                                 "not built yet",
-                                 format_value(point.z()));
-  }
+std::array<double, 3> HermiteLine::surface_at(const Vec12& qe, int e, const HermiteStaticOptions& options) const {
+  std::array<double, 3> surface{0.0, 0.0, 0.0};
+  if (!options.fluid) return surface;
+  const auto points = hermite_hydro_points(qe, elements_[e].params.unstretched_length);
+  for (int g = 0; g < kHermiteHydroPoints; ++g) surface[g] = options.fluid->sample(points[g], options.time).surface_z;
+  return surface;
+}
+
+WaterlineRecovery HermiteLine::waterline(const Vec12& qe, int e, const std::array<double, 3>& surface) const {
+  const HermiteElementData& element = elements_[e];
+  const double L0 = element.params.unstretched_length;
+  return hermite_waterline_recovery(hermite_height_above_surface(qe, L0, surface), L0, element.buoyancy_per_length,
+                                    0.5 * element.diameter);
+}
+
+WaterlineRecovery HermiteLine::element_waterline(const Eigen::VectorXd& q, int e,
+                                                 const HermiteStaticOptions& options) const {
+  const Vec12 qe = element_dofs(q, e);
+  return waterline(qe, e, surface_at(qe, e, options));
 }
 
 void HermiteLine::multiply_mass(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> out) const {
@@ -243,6 +282,8 @@ double HermiteLine::static_energy(const Eigen::VectorXd& q, const HermiteStaticO
     const Eigen::Vector3d weight(0.0, 0.0, -options.load_factor * element.submerged_weight);
     energy += hermite_element_energy(scaled(element.params, options.bending_factor), qe) -
               hermite_uniform_load(element.params.unstretched_length, weight).dot(qe);
+    if (options.buoyancy_recovery && element.buoyancy_per_length > 0.0)
+      energy += options.load_factor * waterline(qe, e, surface_at(qe, e, options)).energy;
   }
   if (environment_.has_seabed())
     for (int i = 0; i < node_count(); ++i) {

@@ -2,7 +2,8 @@
 // [r, m], and the evaluation of its static residual, tangent, energy and mass at a state.
 // spec: "The cubic-Hermite bending element", "Linear elasticity", "Seabed contact" (on the
 // nodal position DOFs only), the consistent self-weight of "Static equilibrium / Hermite path",
-// "Linear algebra" (kl = ku = 11).
+// "Linear algebra" (kl = ku = 11), and the buoyancy lost above the free surface of
+// "Buoyancy and wetting" (line/hermite_waterline).
 //
 // Nodes are numbered from End A (node 0) to End B; DOF 6 i + k is coordinate k of r_i and
 // DOF 6 i + 3 + k coordinate k of m_i, so element e owns the contiguous DOFs 6e .. 6e + 11.
@@ -10,6 +11,7 @@
 // Rigid end) is the caller's choice, expressed by the DOF map it passes.
 #pragma once
 
+#include <array>
 #include <span>
 #include <string>
 #include <vector>
@@ -21,6 +23,7 @@
 #include "cabledyn_core/line/hermite_dof_map.hpp"
 #include "cabledyn_core/line/hermite_element.hpp"
 #include "cabledyn_core/line/hermite_hydro.hpp"
+#include "cabledyn_core/line/hermite_waterline.hpp"
 #include "cabledyn_core/line/tension_line.hpp"
 #include "cabledyn_core/math/band_matrix.hpp"
 
@@ -45,6 +48,7 @@ struct HermiteElementData {
   HermiteElementParams params;
   double submerged_weight{0.0};  ///< w = (rho_A - rho A) g, N per unstretched m (+ down)
   double diameter{0.0};          ///< m
+  double buoyancy_per_length{0.0};  ///< rho g A, N/m: what the part above the surface loses
   load::HydroCoefficients hydro;
   int section{0};
 };
@@ -62,6 +66,13 @@ struct HermiteStaticOptions {
   /// Gauss points at `time`; null: no hydrodynamic loads (vacuum-like, or a statics).
   const env::FluidField* fluid{nullptr};
   double time{0.0};
+  /// The buoyancy lost above the free surface (spec "Buoyancy and wetting", Hermite; the
+  /// circular-segment band |h| < D/2 of "Static equilibrium / Hermite path";
+  /// line/hermite_waterline): the surface is the fluid's elevation at each element's three
+  /// Gauss points (a quadratic over the element) when `fluid` is given, else the still
+  /// waterline z = 0. Scaled by load_factor with the weight. Off: the submerged weight acts on
+  /// the whole line (a beam problem, or a line known to be submerged).
+  bool buoyancy_recovery{false};
 };
 
 class HermiteLine {
@@ -94,7 +105,8 @@ class HermiteLine {
   std::vector<int> dof_map_without(std::span<const int> prescribed) const;
 
   /// Static residual R = f_int(q) - f_ext(q) of every DOF (6 n), the external loads being the
-  /// consistent submerged self-weight, the seabed contact on the nodal positions and the
+  /// consistent submerged self-weight (with options.buoyancy_recovery, less the buoyancy of
+  /// the part above the surface), the seabed contact on the nodal positions and the
   /// prescribed nodal loads; optionally the tangent K = dR/dq assembled into tangent through
   /// dof_map (entries -1 skipped, a Rigid end reduced; tangent is zeroed first). The
   /// rotational springs of dof_map's end connections are part of R and K.
@@ -103,9 +115,10 @@ class HermiteLine {
                        const HermiteDofMap& dof_map) const;
 
   /// Dynamic force r = f_int(q, v) - f_ext(q, v) of every DOF (6 n): the element elastic and
-  /// damping forces, the consistent submerged self-weight, the seabed contact with its damping
-  /// on the nodal positions, and the prescribed nodal loads (hydrodynamic loads are not part of
-  /// this path yet). Optionally the tangent weights.stiffness K_q + weights.damping K_v through
+  /// damping forces, the consistent submerged self-weight (with options.buoyancy_recovery,
+  /// less the buoyancy of the part above the surface), the drag and fluid inertia of the
+  /// submerged Gauss points when options.fluid is given, the seabed contact with its damping
+  /// on the nodal positions, and the prescribed nodal loads. Optionally the tangent weights.stiffness K_q + weights.damping K_v through
   /// dof_map (tangent is not zeroed: the caller adds its mass term first). element_axial_force,
   /// if not empty, gets each element's mean axial force including damping (N).
   void evaluate_dynamic(const Eigen::VectorXd& q, const Eigen::VectorXd& v,
@@ -118,10 +131,9 @@ class HermiteLine {
   /// block per element (resized once).
   void step_masses(const Eigen::VectorXd& q, const HermiteStaticOptions& options,
                    std::vector<Mat12>& into) const;
-  /// The first hydrodynamic Gauss point above the local surface as (element, time) in the
-  /// message of an AdmissibilityError: the Hermite buoyancy recovery over dry intervals is not
-  /// built, so a surface-piercing cable is refused by name. No fluid: nothing to check.
-  void require_submerged(const Eigen::VectorXd& q, const HermiteStaticOptions& options) const;
+  /// The buoyancy recovery of element e at q with the surface that options give (its load on
+  /// the element's vertical DOFs, tangent and potential, unscaled by load_factor).
+  WaterlineRecovery element_waterline(const Eigen::VectorXd& q, int e, const HermiteStaticOptions& options) const;
 
   /// The consistent mass of element e (computed once, at meshing).
   const Mat12& element_mass(int e) const { return element_mass_[e]; }
@@ -130,7 +142,8 @@ class HermiteLine {
   void multiply_mass(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> out) const;
 
   /// Potential energy of the static problem: strain energy plus the seabed penalty potential
-  /// minus the work of the constant loads, scaled as evaluate_static() scales them.
+  /// minus the work of the constant loads plus, with options.buoyancy_recovery, the potential
+  /// of the buoyancy lost above the surface; scaled as evaluate_static() scales them.
   /// With dof_map, the energy of its end springs is included.
   double static_energy(const Eigen::VectorXd& q, const HermiteStaticOptions& options,
                        const HermiteDofMap* dof_map = nullptr) const;
@@ -165,6 +178,10 @@ class HermiteLine {
   std::vector<double> node_arc_length_;
   std::vector<double> contact_k_;
   std::vector<double> contact_c_;
+  // The surface elevation at element e's three hydrodynamic Gauss points (still water: 0).
+  std::array<double, 3> surface_at(const Vec12& qe, int e, const HermiteStaticOptions& options) const;
+  WaterlineRecovery waterline(const Vec12& qe, int e, const std::array<double, 3>& surface) const;
+
   std::vector<Mat12> element_mass_;
   double total_length_{0.0};
 };

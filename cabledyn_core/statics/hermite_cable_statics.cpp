@@ -7,6 +7,7 @@
 #include "cabledyn_core/math/band_cholesky.hpp"
 #include "cabledyn_core/math/band_matrix.hpp"
 #include "cabledyn_core/math/catenary.hpp"
+#include "cabledyn_core/math/root_finding.hpp"
 #include "cabledyn_core/statics/hermite_minimiser.hpp"
 
 namespace cabledyn::statics {
@@ -78,6 +79,51 @@ bool tangent_positive_definite(const line::HermiteLine& line, const Eigen::Vecto
   return cholesky.factorize(tangent).positive_definite;
 }
 
+// Re-solves of the seed with the sections split at the still waterline.
+constexpr int kSeedWaterlinePasses = 8;
+
+// The sections as catenary segments split where the profile (End B at height z_b) crosses
+// z = 0: the submerged weight below, the dry weight w + rho g A above.
+std::vector<math::CatenarySegment> split_at_waterline(const line::HermiteLine& line,
+                                                      const math::CatenaryProfile& profile, double z_b) {
+  const auto& elements = line.elements();
+  const auto& arc = line.node_arc_length();
+  auto height = [&](double s) { return z_b + profile.at(std::clamp(s, 0.0, profile.length())).z; };
+  std::vector<math::CatenarySegment> out;
+  auto add_piece = [&](double from, double to, const line::HermiteElementData& element) {
+    if (!(to > from)) return;
+    const bool dry = height(0.5 * (from + to)) > 0.0;
+    const double w = element.submerged_weight + (dry ? element.buoyancy_per_length : 0.0);
+    out.push_back({to - from, element.params.axial_stiffness, w});
+  };
+  int e = 0;
+  while (e < line.element_count()) {
+    int last = e;  // the section's last element
+    while (last + 1 < line.element_count() && elements[last + 1].section == elements[e].section) ++last;
+    double start = arc[e];
+    for (int k = e; k <= last; ++k) {
+      const double z0 = height(arc[k]), z1 = height(arc[k + 1]);
+      if ((z0 > 0.0) == (z1 > 0.0)) continue;
+      const math::RootResult root = math::find_bracketed_root(
+          [&](double s) { return math::ValueAndSlope{height(s), NAN}; }, arc[k], arc[k + 1], NAN);
+      add_piece(start, root.x, elements[e]);
+      start = root.x;
+    }
+    add_piece(start, arc[last + 1], elements[e]);
+    e = last + 1;
+  }
+  return out;
+}
+
+bool same_pieces(const std::vector<math::CatenarySegment>& a, const std::vector<math::CatenarySegment>& b,
+                 double tolerance) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    if (std::abs(a[k].length - b[k].length) > tolerance || a[k].submerged_weight != b[k].submerged_weight)
+      return false;
+  return true;
+}
+
 }  // namespace
 
 Eigen::VectorXd hermite_catenary_seed(const line::HermiteLine& line, const Vector3d& r_a,
@@ -98,8 +144,17 @@ Eigen::VectorXd hermite_catenary_seed(const line::HermiteLine& line, const Vecto
                                              : Vector3d::UnitX();
   problem.vertical_rise = r_a.z() - r_b.z();
   problem.anchor_on_seabed = end_b_on_seabed(line, r_b);
-  const math::CatenarySolution solution = math::solve_catenary(problem);
-  const math::CatenaryProfile profile(problem, solution);
+  math::CatenarySolution solution = math::solve_catenary(problem);
+  math::CatenaryProfile profile(problem, solution);
+  // A line above the still waterline carries its dry weight there (the static solve recovers
+  // that buoyancy): the sections are split where the profile crosses z = 0 and re-solved.
+  for (int pass = 0; pass < kSeedWaterlinePasses; ++pass) {
+    std::vector<math::CatenarySegment> split = split_at_waterline(line, profile, r_b.z());
+    if (same_pieces(split, problem.segments, 1e-9 * line.unstretched_length())) break;  // wholly below: as it was
+    problem.segments = std::move(split);
+    solution = math::solve_catenary(problem);
+    profile = math::CatenaryProfile(problem, solution);
+  }
   if (seed_regime) *seed_regime = std::string("catenary (") + math::regime_name(solution.regime) + ")";
 
   Eigen::VectorXd q(line.dof_count());
@@ -142,6 +197,7 @@ HermiteCableStatics solve_hermite_cable_statics(const line::HermiteLine& line, c
   stage_settings.max_iterations = settings.max_stage_iterations;
   stage_settings.tolerance = kFloorSuspended;
   line::HermiteStaticOptions options;
+  options.buoyancy_recovery = true;  // the deck waterline z = 0 (spec "Buoyancy and wetting")
   double growth = settings.continuation_growth;
   double accepted_lambda = 0.0;  // the last stage that converged (0: none yet)
   bool first = true;

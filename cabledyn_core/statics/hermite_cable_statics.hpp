@@ -1,8 +1,9 @@
 // Static equilibrium of a bending cable held at both ends ("continuation cable_statics"):
 // spec "Static equilibrium / Hermite path", steps 1 to 4.
 //   1. the exact EI = 0 seed from the multi-segment extensible catenary (signed weight, so
-//      buoyant sections are included) through the endpoints, on the seabed or in mid-water,
-//      solved in the chord's vertical plane;
+//      buoyant sections are included; the dry weight above the still waterline z = 0, the
+//      sections split where the profile crosses it) through the endpoints, on the seabed or in
+//      mid-water, solved in the chord's vertical plane;
 //   2. continuation in lambda EI from a fraction whose bending length is below a quarter of the
 //      shortest element up to 1, each stage an energy minimisation (statics/hermite_minimiser);
 //   3. the polish on the deck mesh at the static tolerance, a residual floor accepted at 1e-6
@@ -11,7 +12,8 @@
 //      (L0 kappa <= 0.7), clear of self-contact; element-mean compression reported.
 // Built so far: pinned, rotational-spring and Rigid ends (spec "End connections (Hermite
 // lines)": the springs are part of the energy at full value in every stage, a Rigid tangent is
-// on its ray from the seed on), still water, no mesh refinement, no fallbacks
+// on its ray from the seed on), still water with the buoyancy lost above z = 0 recovered
+// (line/hermite_waterline), no mesh refinement, no fallbacks
 // (docs/theory_hermite_cable.md lists what remains).
 #pragma once
 

@@ -10,6 +10,7 @@
 //   dry/wet split is iterated to the height of the crossing, with the observed order;
 // - the dynamics: a U-shaped cable hanging through the surface from two points above it stays
 //   at rest from its static state in still water, and an undamped swing of it keeps its energy.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -21,6 +22,7 @@
 
 #include "cabledyn_core/dynamics/hermite_line_stepper.hpp"
 #include "cabledyn_core/line/hermite_line.hpp"
+#include "cabledyn_core/line/hermite_waterline.hpp"
 #include "cabledyn_core/math/catenary.hpp"
 #include "cabledyn_core/math/root_finding.hpp"
 #include "cabledyn_core/statics/hermite_cable_statics.hpp"
@@ -185,6 +187,43 @@ TwoWeight two_weight_catenary(const Cable& c, const Vector3d& r_a, const Vector3
   return out;
 }
 
+// The same catenary with the circular-segment band of the section, the law the line uses: the
+// band |z| < D/2 cut into 400 pieces of weight w_sub + rho g A D(z) at each piece's middle,
+// the band's arc lengths and heights iterated on the profile (an independent EI = 0
+// reference; the piecewise-constant weight is accurate to about 1e-10 of the tension).
+math::CatenarySolution band_catenary(const Cable& c, const Vector3d& r_a, const Vector3d& r_b, double s_sharp) {
+  const double r = 0.5 * c.diameter;
+  constexpr int kPieces = 400;
+  math::CatenaryProblem problem;
+  problem.horizontal_span = std::hypot(r_a.x() - r_b.x(), r_a.y() - r_b.y());
+  problem.vertical_rise = r_a.z() - r_b.z();
+  double s_top = s_sharp - 0.2, s_bottom = s_sharp + 0.2;  // arc lengths where z = +r and z = -r
+  std::vector<double> height(kPieces);
+  for (int k = 0; k < kPieces; ++k) height[k] = r - 2.0 * r * (k + 0.5) / kPieces;
+  math::CatenarySolution solution;
+  for (int pass = 0; pass < 40; ++pass) {
+    const double piece = (s_bottom - s_top) / kPieces;
+    problem.segments = {{s_top, c.ea, c.dry_weight()}};
+    for (int k = 0; k < kPieces; ++k)
+      problem.segments.push_back({piece, c.ea, c.submerged_weight() + c.buoyancy() * line::dry_fraction(height[k], r).fraction});
+    problem.segments.push_back({c.length - s_bottom, c.ea, c.submerged_weight()});
+    solution = math::solve_catenary(problem);
+    const math::CatenaryProfile profile(problem, solution);
+    auto level = [&](double s, double at) {
+      return math::ValueAndSlope{r_b.z() + profile.at(std::clamp(s, 0.0, c.length)).z - at, NAN};
+    };
+    const double lo = std::max(0.0, s_top - 2.0), hi = std::min(c.length, s_bottom + 2.0);
+    const double top = math::find_bracketed_root([&](double s) { return level(s, r); }, lo, hi, NAN).x;
+    const double bottom = math::find_bracketed_root([&](double s) { return level(s, -r); }, lo, hi, NAN).x;
+    const double moved = std::max(std::abs(top - s_top), std::abs(bottom - s_bottom));
+    s_top = top;
+    s_bottom = bottom;
+    for (int k = 0; k < kPieces; ++k) height[k] = level(s_top + (k + 0.5) * (s_bottom - s_top) / kPieces, 0.0).value;
+    if (moved < 1e-13 * c.length) break;
+  }
+  return solution;
+}
+
 // The fairlead tension errors of the Hermite statics against reference on 8 .. 64 elements.
 std::vector<double> fairlead_errors(Cable c, const Vector3d& r_a, const Vector3d& r_b, double reference) {
   std::vector<double> errors;
@@ -200,7 +239,7 @@ std::vector<double> fairlead_errors(Cable c, const Vector3d& r_a, const Vector3d
 Cable inclined_cable() {
   Cable c;
   c.length = 120.0;
-  c.ei = 10.0;  // bending length (EI / w)^(1/3) = 0.3 m: the catenary limit
+  c.ei = 0.1;  // bending length (EI / w)^(1/3) = 0.07 m: the catenary limit
   return c;
 }
 
@@ -216,16 +255,25 @@ TEST(HermiteWaterlineStatics, InclinedCablePiercingTheSurfaceConvergesToTheTwoWe
   const TwoWeight reference = two_weight_catenary(c, r_a, r_b, root.x);
   ASSERT_GT(root.x, 5.0);
   const std::vector<double> errors = fairlead_errors(c, r_a, r_b, reference.solution.fairlead_tension);
-  for (std::size_t k = 0; k < errors.size(); ++k)
+  const double band = band_catenary(c, r_a, r_b, root.x).fairlead_tension;
+  const std::vector<double> band_errors = fairlead_errors(c, r_a, r_b, band);
+  for (std::size_t k = 0; k < errors.size(); ++k) {
     RecordProperty("fairlead_tension_error_" + std::to_string(8 << k), sci(errors[k]));
+    RecordProperty("band_reference_error_" + std::to_string(8 << k), sci(band_errors[k]));
+  }
   RecordProperty("crossing_arc_length", sci(root.x));
-  EXPECT_LT(errors.back(), 1e-6);
-  EXPECT_LT(errors.back(), errors.front() / 8.0);
+  RecordProperty("band_minus_sharp_reference", sci(band / reference.solution.fairlead_tension - 1.0));
+  // Measured: 9.4e-6, 4.7e-6, 4.7e-7, 2.3e-8 against the band reference on 8 .. 64 elements;
+  // the two references differ by 4.4e-8 (the band's smearing).
+  EXPECT_LT(errors.back(), 2e-7);
+  EXPECT_LT(band_errors.back(), 1e-7);
+  for (std::size_t k = 1; k < band_errors.size(); ++k) EXPECT_LT(band_errors[k], band_errors[k - 1]);
 }
 
-TEST(HermiteWaterlineStatics, InclinedCableWithTheWaterlineAtANodeConvergesAtHighOrder) {
+TEST(HermiteWaterlineStatics, InclinedCableWithTheWaterlineAtANodeConvergesAtFourthOrder) {
   // End A's height chosen so that the two-weight catenary crosses z = 0 at s_c = L/8, a node of
-  // every mesh: the solution is smooth inside each element, so the order is observable.
+  // every mesh: the weight jumps at a node, so the order is observable (against the band
+  // reference, which is the law the line solves).
   const Cable c = inclined_cable();
   const double s_c = c.length / 8;
   const Vector3d r_b(80.0, 0.0, -60.0);
@@ -238,12 +286,21 @@ TEST(HermiteWaterlineStatics, InclinedCableWithTheWaterlineAtANodeConvergesAtHig
   const Vector3d r_a(0.0, 0.0, root.x);
   const TwoWeight reference = two_weight_catenary(c, r_a, r_b, s_c);
   const std::vector<double> errors = fairlead_errors(c, r_a, r_b, reference.solution.fairlead_tension);
-  for (std::size_t k = 0; k < errors.size(); ++k)
+  const double band = band_catenary(c, r_a, r_b, s_c).fairlead_tension;
+  const std::vector<double> band_errors = fairlead_errors(c, r_a, r_b, band);
+  for (std::size_t k = 0; k < errors.size(); ++k) {
     RecordProperty("fairlead_tension_error_" + std::to_string(8 << k), sci(errors[k]));
+    RecordProperty("band_reference_error_" + std::to_string(8 << k), sci(band_errors[k]));
+  }
   for (std::size_t k = 1; k < errors.size(); ++k)
-    RecordProperty("observed_order_" + std::to_string(k), sci(std::log2(errors[k - 1] / errors[k])));
+    RecordProperty("band_observed_order_" + std::to_string(k), sci(std::log2(band_errors[k - 1] / band_errors[k])));
   RecordProperty("end_a_height", sci(root.x));
-  EXPECT_LT(errors.back(), 1e-6);
+  RecordProperty("band_minus_sharp_reference", sci(band / reference.solution.fairlead_tension - 1.0));
+  // Measured: 4.5e-6, 1.6e-6, 1.6e-7, 7.8e-9, orders 1.5, 3.3, 4.4 (the element's fourth order
+  // once the elements resolve the catenary's curvature).
+  EXPECT_LT(errors.back(), 2e-7);
+  EXPECT_LT(band_errors.back(), 3e-8);
+  EXPECT_GT(std::log2(band_errors[2] / band_errors[3]), 3.5);
 }
 
 // A U-shaped cable hanging from two points 3 m above the surface, 20 m apart: 40 m long, its

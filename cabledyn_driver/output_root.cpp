@@ -24,7 +24,8 @@ bool same_file(const std::string& a, const std::string& b) {
 
 std::vector<std::string> result_files(const std::string& out_root, const std::vector<int>& line_ids) {
   std::vector<std::string> files{out_root + ".out", out_root + ".static.out", out_root + ".elements.out",
-                                 out_root + ".write_check.tmp", out_root + ".cabledyn.lock"};
+                                 out_root + ".write_check.tmp", out_root + ".cabledyn.lock",
+                                 out_root + ".failures.json"};
   for (int id : line_ids) {
     const std::string stem = out_root + ".Line" + std::to_string(id);
     files.push_back(stem + ".p.out");

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <vector>
 
@@ -197,6 +198,30 @@ class RangeGraphs {
   std::vector<double> clearance_;
 };
 
+// The record of the FAILURE rows of a run, <root>.failures.json (docs/line_failure.md):
+// rewritten whenever a row fires, so a run that stops early keeps the events it had.
+void write_failure_record(const std::string& root, const model::Model& model) {
+  const std::string path = root + ".failures.json";
+  std::ofstream file(path, std::ios::trunc);
+  if (!file) throw InputError(path, "", "cannot be opened for writing");
+  const auto number = [](double value) { return std::isfinite(value) ? io::format_es(value, 24, 16, 3) : "null"; };
+  file << "{\n  \"schema\": \"cabledyn-failures-v1\",\n  \"rows\": " << model.spec().failures.size()
+       << ",\n  \"events\": [";
+  const std::vector<model::FailureEvent>& events = model.failure_events();
+  for (std::size_t k = 0; k < events.size(); ++k) {
+    const model::FailureEvent& event = events[k];
+    file << (k ? ",\n" : "\n") << "    {\"id\": " << event.id << ", \"point\": " << event.point
+         << ", \"reserve_point\": " << event.reserve_point << ", \"time\": " << number(event.time)
+         << ", \"trigger\": \"" << (event.by_tension ? "FailTen" : "FailTime") << "\", \"ends\": [";
+    for (std::size_t e = 0; e < event.ends.size(); ++e)
+      file << (e ? ", " : "") << "{\"line\": " << event.ends[e].line << ", \"end\": \""
+           << (event.ends[e].end_b ? "B" : "A") << "\", \"tension\": " << number(event.ends[e].tension) << "}";
+    file << "]}";
+  }
+  file << (events.empty() ? "]\n}\n" : "\n  ]\n}\n");
+  if (!file) throw InputError(path, "", "could not be written");
+}
+
 int fail(std::ostream& err, int code) {
   err << kDriver << ": ended with exit code " << code << "\n";
   return code;
@@ -347,6 +372,9 @@ int run_deck(const std::string& deck_path, const std::string& out_root, std::ost
       ranges.sample(*model, t);
     };
     write_rows(0.0);
+    const bool failure_rows = !prepared.spec.failures.empty();
+    std::size_t failures_printed = 0;
+    if (failure_rows) write_failure_record(out_root, *model);
     out << "Dynamic simulation: " << steps << " step(s), simulated duration " << io::format_f(t_max, 12, 3)
         << " s, dtM = " << io::format_es(dt, 12, 5) << " s.\n";
     const auto start = std::chrono::steady_clock::now();
@@ -362,6 +390,11 @@ int run_deck(const std::string& deck_path, const std::string& out_root, std::ost
       const double t_now = static_cast<double>(step) * dt;
       iterations += model->last_step_iterations();
       write_rows(t_now);
+      if (failures_printed < model->failure_events().size()) {
+        for (; failures_printed < model->failure_events().size(); ++failures_printed)
+          out << model::failure_event_text(model->failure_events()[failures_printed]) << "\n";
+        write_failure_record(out_root, *model);
+      }
       // Progress in 5 % steps: step >= ceil(k steps / 20).
       while (next_report <= 20 && step * 20 >= next_report * steps) {
         const double elapsed =
@@ -389,6 +422,9 @@ int run_deck(const std::string& deck_path, const std::string& out_root, std::ost
       else if (prepared.spec.hermite.tensile_safety != dynamics::TensileSafety::kOff)
         out << "Tensile monitor: no element-mean compression beyond the tolerance.\n";
     }
+    if (failure_rows)
+      out << "Line failures: " << model->failure_events().size() << " of " << prepared.spec.failures.size()
+          << " FAILURE row(s) fired, recorded in " << out_root << ".failures.json.\n";
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const std::size_t line_count = model->lines().size() + model->hermite_lines().size();
     out << "Run summary: " << steps << " step(s) of " << line_count << " line(s), "

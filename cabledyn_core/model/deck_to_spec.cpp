@@ -212,7 +212,6 @@ std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck) {
   if (!deck.external_loads.empty())
     out.push_back(unsupported(first_line(deck.external_loads), "EXTERNAL LOADS", kLaterPoints));
   if (!deck.turbines.empty()) out.push_back(unsupported(first_line(deck.turbines), "TURBINES", "OpenFAST issue"));
-  if (!deck.failures.empty()) out.push_back(unsupported(first_line(deck.failures), "FAILURE", kLaterPoints));
   if (!deck.controls.empty()) out.push_back(unsupported(first_line(deck.controls), "CONTROL", "OpenFAST issue"));
   if (!deck.attachments.empty()) out.push_back(unsupported(first_line(deck.attachments), "ATTACHMENTS", kLaterBending));
   // END CONNECTIONS: pinned, rotational-spring and Rigid ends run (model/hermite_lines.cpp);
@@ -238,6 +237,11 @@ std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck) {
   }
   if (has_free_points && deck.options.body_scheme.value == deck::BodyScheme::kStaggered)
     out.push_back(unsupported(deck.options.body_scheme.line, "bodyScheme staggered with Free/Connect points",
+                              kLaterPoints));
+  // FAILURE rows run on the monolithic junction scheme (their reserve points are free points).
+  if (!deck.failures.empty() && !has_free_points && deck.options.body_scheme.value == deck::BodyScheme::kStaggered)
+    out.push_back(unsupported(deck.options.body_scheme.line,
+                              "bodyScheme staggered with FAILURE rows (the reserve points run on the monolithic scheme)",
                               kLaterPoints));
   for (const deck::LineType& type : deck.line_types) {
     if (!std::holds_alternative<deck::LinearStiffness>(type.ea))
@@ -290,6 +294,9 @@ std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck) {
   if ((o.vessel_motion.value || o.vessel_rao.value) && has_free_points)
     out.push_back(unsupported(std::max(o.vessel_motion.line, o.vessel_rao.line),
                               "vesselMotion/vesselRAO with Free/Connect points", kLaterPoints));
+  else if ((o.vessel_motion.value || o.vessel_rao.value) && !deck.failures.empty())
+    out.push_back(unsupported(std::max(o.vessel_motion.line, o.vessel_rao.line),
+                              "vesselMotion/vesselRAO with FAILURE rows (reserve free points)", kLaterPoints));
   if (o.n_modes.value > 0) out.push_back(unsupported(o.n_modes.line, "nModes", "modal-analysis issue"));
   return out;
 }
@@ -402,6 +409,8 @@ ModelSpec deck_to_spec(const deck::Deck& deck, std::vector<MotionSample> motion)
   spec.motion = std::move(motion);
   add_bodies(deck, spec);
   add_vessel(deck, spec);
+  for (const deck::Failure& row : deck.failures)
+    spec.failures.push_back({row.id, row.point_id, row.line_ids, row.fail_time, row.fail_tension, row.line});
   return spec;
 }
 

@@ -178,7 +178,7 @@ bool Model::system_attempt(const SystemState& start, double t, double dt, System
       residual.segment<3>(3 * k) = mass * a_alpha - load.force;
       jacobian.block<3, 3>(3 * k, 3 * k) += (1.0 - s.alpha_m) * mass * Eigen::Matrix3d::Identity() -
                                             (1.0 - s.alpha_f) * s.gamma * dt * load.d_force_dv;
-      double scale = std::abs(object::net_weight(p.params, point_fluid));
+      double scale = std::max(std::abs(object::net_weight(p.params, point_fluid)), p.force_floor);
       for (const FreePoint::Attachment& attachment : p.attachments) {
         const std::size_t j = std::find(system_lines_.begin(), system_lines_.end(), attachment.line) - system_lines_.begin();
         const Eigen::Vector3d f = loads[j].force.segment<3>(attachment.end_b ? 3 : 0);

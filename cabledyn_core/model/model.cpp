@@ -106,6 +106,8 @@ Model::Model(ModelSpec spec, MessageSink* messages)
   for (const FreePoint& free : free_points_)
     if (free.attachments.empty())
       throw InputError(free.name, "attachments", "a Free/Connect point must have at least one line attached");
+  // FAILURE rows and their reserve points (model/line_failure.cpp); the rule above is the deck's.
+  build_failures();
 
   build_hermite_lines();
 
@@ -137,6 +139,9 @@ int Model::point_index(int id) const {
 dynamics::EndMotion Model::point_motion(int index, double t) const {
   const PointSpec& point = spec_.points[index];
   if (free_of_point_[index] >= 0) return free_points_[free_of_point_[index]].committed;
+  // A reserve point not yet used sits on its failing point (docs/line_failure.md).
+  const std::size_t first_reserve = spec_.points.size() - failures_.size();
+  if (static_cast<std::size_t>(index) >= first_reserve) return point_motion(failures_[index - first_reserve].point, t);
   // A body point rides on its body; a host (the C ABI) drives the other held points.
   if (point.kind == PointKind::kBody) {
     const object::CarriedPoint carried = object::carry(spec_.bodies[body_of_point_[index]].motion->at(t), point.position);
@@ -230,6 +235,8 @@ void Model::advance(double dt) {
   time_ = t + dt;
   if (host_motion_.active()) host_motion_.commit();
   refresh_results();
+  // FAILURE rows are tested on the committed state (docs/line_failure.md).
+  if (!failures_.empty()) check_failures();
 }
 
 void Model::refresh_results() {

@@ -114,6 +114,26 @@ struct JunctionStats {
   int deepest_halving{0};
 };
 
+/// A FAILURE row that fired (docs/line_failure.md): when, why, and the line ends it moved onto
+/// its reserve point with their end tension at that instant.
+struct FailureEvent {
+  int id{0};             ///< FailID
+  int point{0};          ///< id of the point the ends detached from
+  int reserve_point{0};  ///< id of the reserve point that now holds them
+  double time{0.0};      ///< s, the committed time at which it fired
+  bool by_tension{false};  ///< fired by FailTen (else by FailTime)
+  struct End {
+    int line{0};
+    bool end_b{false};
+    double tension{0.0};  ///< N, |end force| at the instant of the failure
+  };
+  std::vector<End> ends;  ///< empty when earlier rows had detached every listed line
+};
+
+/// The console line of an event: the original's "CableDyn: FAILURE <id> triggered at t = ... s,
+/// detaching line end(s) onto reserve point <p>" with each line, end and tension.
+std::string failure_event_text(const FailureEvent& event);
+
 class Model {
  public:
   /// Builds the lines. Throws InputError naming the line or point for a reference to a point
@@ -157,6 +177,10 @@ class Model {
   int last_step_iterations() const noexcept { return last_iterations_; }
   const PointStaticsReport& point_statics_report() const noexcept { return point_statics_; }
   const JunctionStats& junction_stats() const noexcept { return junction_stats_; }
+  /// The FAILURE rows that fired so far, in firing order (model/line_failure.cpp).
+  const std::vector<FailureEvent>& failure_events() const noexcept { return failure_events_; }
+  /// Index into points() of FAILURE row r's reserve point.
+  int reserve_point_index(int row) const;
 
   // ---- Host coupling and checkpoints (the C ABI). The logic is in model/host_motion.*,
   // model/model_checkpoint.* and model/coupled_derivatives.*; these members give it access.
@@ -192,6 +216,18 @@ class Model {
   JunctionMemory junction_memory() const;
   /// Sets it back (sizes checked by the caller against junction_memory()).
   void set_junction_memory(const JunctionMemory& memory);
+  /// The FAILURE rows' state (model_checkpoint): per row whether and when it fired and, per
+  /// listed line, the end tension it detached at (NaN: not detached by this row).
+  struct FailureRecord {
+    bool fired{false};
+    bool by_tension{false};
+    double time{0.0};
+    std::vector<double> tensions;
+  };
+  std::vector<FailureRecord> failure_records() const;
+  /// Resets the line ends to the deck's and replays the fired rows in firing order (the free
+  /// points' and lines' committed states are the caller's to set after it).
+  void set_failure_records(const std::vector<FailureRecord>& records);
 
  private:
   struct LineRuntime;
@@ -221,6 +257,12 @@ class Model {
                       int& worst_point);
   bool system_interval(const SystemState& start, double t, double dt, int depth, SystemState& result,
                        double& worst_ratio, int& worst_point);
+  // model/line_failure.cpp
+  struct FailureRuntime;
+  struct InitialTopology;
+  void build_failures();
+  void check_failures();
+  void fire_failure(std::size_t row, bool by_tension, double time, const std::vector<double>* replay_tensions);
 
   ModelSpec spec_;
   MessageSink* messages_;
@@ -245,6 +287,9 @@ class Model {
   bool commit_unconverged_{false};
   bool last_converged_{true};
   int last_max_iterations_{0};
+  std::vector<FailureRuntime> failures_;
+  std::vector<FailureEvent> failure_events_;
+  std::unique_ptr<InitialTopology> initial_topology_;  // the deck's line ends, for replay
 };
 
 }  // namespace cabledyn::model

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <bit>
+#include <cmath>
 #include <cstring>
 #include <string>
 
@@ -116,6 +117,15 @@ std::uint64_t model_fingerprint(const Model& model) {
   f.add(spec.newton.absolute_tolerance);
   f.add(spec.newton.max_iterations);
   f.add(spec.newton.max_backtracks);
+  // FAILURE rows (absent from the stream without them, so other models keep their fingerprint).
+  for (const FailureSpec& failure : spec.failures) {
+    f.add(failure.id);
+    f.add(failure.point);
+    f.add(static_cast<int>(failure.lines.size()));
+    for (const int line : failure.lines) f.add(line);
+    f.add(failure.time);
+    f.add(failure.tension);
+  }
   return f.value();
 }
 
@@ -124,11 +134,56 @@ namespace {
 std::size_t junction_size(const Model::JunctionMemory& memory) {
   return 8 + memory.free_points.size() * kValuesPerPoint * 8 + 16 + memory.end_stiffness.size() * kStiffnessValues * 8;
 }
+
+// The FAILURE part (only in a model with FAILURE rows): the row count, then per row its state
+// (0 not fired, 1 fired by FailTime, 2 by FailTen), its firing time and one tension per line.
+std::size_t failure_size(const Model& model) {
+  if (model.spec().failures.empty()) return 0;
+  std::size_t size = 4;
+  for (const FailureSpec& failure : model.spec().failures) size += 4 + 8 + 8 * failure.lines.size();
+  return size;
+}
+
+void write_failures(const Model& model, std::vector<std::uint8_t>& out) {
+  if (model.spec().failures.empty()) return;
+  const std::vector<Model::FailureRecord> records = model.failure_records();
+  put_u32(static_cast<std::uint32_t>(records.size()), out);
+  for (const Model::FailureRecord& record : records) {
+    put_u32(record.fired ? (record.by_tension ? 2u : 1u) : 0u, out);
+    put_f64(record.time, out);
+    for (const double tension : record.tensions) put_f64(tension, out);
+  }
+}
+
+// Reads the FAILURE part at offset (advanced past it); validated, the model untouched.
+std::vector<Model::FailureRecord> read_failures(const Model& model, std::span<const std::uint8_t> record,
+                                                std::size_t body, std::size_t& offset) {
+  std::vector<Model::FailureRecord> records = model.failure_records();
+  if (records.empty()) return records;
+  if (body - offset < failure_size(model)) throw InputError(kObject, "size", "ends before the FAILURE record");
+  const std::uint32_t count = get_u32(record.data() + offset);
+  offset += 4;
+  if (count != records.size()) throw InputError(kObject, "FAILURE row count", mismatch(records.size(), count));
+  for (Model::FailureRecord& row : records) {
+    const std::uint32_t state = get_u32(record.data() + offset);
+    if (state > 2) throw InputError(kObject, "FAILURE row state", "is not 0, 1 or 2", std::to_string(state));
+    row.fired = state != 0;
+    row.by_tension = state == 2;
+    row.time = get_f64(record.data() + offset + 4);
+    offset += 12;
+    for (double& tension : row.tensions) {
+      tension = get_f64(record.data() + offset);
+      offset += 8;
+    }
+    if (row.fired && !std::isfinite(row.time)) throw InputError(kObject, "FAILURE firing time", "is not finite");
+  }
+  return records;
+}
 }  // namespace
 
 std::size_t checkpoint_size(const Model& model) {
   std::size_t size = kHeaderSize + model.points().size() * kValuesPerPoint * 8 + kChecksumSize +
-                     junction_size(model.junction_memory());
+                     failure_size(model) + junction_size(model.junction_memory());
   for (const LineResult& line : model.lines())
     size += dynamics::line_state_record_size(dynamics::line_state_shape(*line.line));
   return size;
@@ -150,6 +205,7 @@ std::vector<std::uint8_t> save_state(const Model& model) {
       for (int c = 0; c < 3; ++c) put_f64((*v)[c], out);
   }
   for (const LineResult& line : model.lines()) dynamics::write_line_state(*line.state, out);
+  write_failures(model, out);
   const Model::JunctionMemory memory = model.junction_memory();
   put_u32(static_cast<std::uint32_t>(memory.free_points.size()), out);
   put_u32(static_cast<std::uint32_t>(memory.end_stiffness.size()), out);
@@ -166,6 +222,53 @@ std::vector<std::uint8_t> save_state(const Model& model) {
   put_u64(fnv1a64(out), out);
   return out;
 }
+
+namespace {
+// The junction part of a record (after the line and FAILURE parts), then the whole state into
+// the model. Throws before changing anything but the model's failure state (the caller's).
+void read_junction_and_apply(Model& model, std::span<const std::uint8_t> record, std::size_t body, std::size_t offset,
+                             double time, const std::vector<dynamics::EndMotion>& motions,
+                             const std::vector<dynamics::TensionLineState>& states) {
+  const auto lines = static_cast<std::uint32_t>(states.size());
+  Model::JunctionMemory memory = model.junction_memory();
+  if (body - offset < 8) throw InputError(kObject, "size", "ends before the junction record");
+  const std::uint32_t free_count = get_u32(record.data() + offset), system_count = get_u32(record.data() + offset + 4);
+  offset += 8;
+  if (free_count != memory.free_points.size())
+    throw InputError(kObject, "free point count", mismatch(memory.free_points.size(), free_count));
+  if (system_count != memory.end_stiffness.size())
+    throw InputError(kObject, "system line count", mismatch(memory.end_stiffness.size(), system_count));
+  if (body - offset != junction_size(memory) - 8)
+    throw InputError(kObject, "size", "of the junction record does not match this model's");
+  for (dynamics::EndMotion& motion : memory.free_points) {
+    for (Eigen::Vector3d* v : {&motion.position, &motion.velocity, &motion.acceleration})
+      for (int c = 0; c < 3; ++c, offset += 8) (*v)[c] = get_f64(record.data() + offset);
+    if (!motion.position.allFinite() || !motion.velocity.allFinite() || !motion.acceleration.allFinite())
+      throw InputError(kObject, "free point motion", "is not finite");
+  }
+  memory.steps_since_refresh = static_cast<int>(get_u32(record.data() + offset));
+  memory.last_iterations = static_cast<int>(get_u32(record.data() + offset + 4));
+  memory.steps = static_cast<long>(get_u64(record.data() + offset + 8));
+  offset += 16;
+  for (std::size_t j = 0; j < memory.end_stiffness.size(); ++j) {
+    for (int k = 0; k < 36; ++k, offset += 8) memory.end_stiffness[j].data()[k] = get_f64(record.data() + offset);
+    memory.end_stiffness_dt[j] = get_f64(record.data() + offset);
+    offset += 8;
+  }
+  if (offset != body) throw InputError(kObject, "size", "has trailing bytes after the junction record");
+  require_finite(time, kObject, "model time");
+  for (std::size_t k = 0; k < motions.size(); ++k)
+    for (const Eigen::Vector3d* v : {&motions[k].position, &motions[k].velocity, &motions[k].acceleration})
+      if (!v->allFinite()) throw InputError(kObject, "motion of point index " + std::to_string(k), "is not finite");
+
+  model.set_time(time);
+  if (model.host_motion().active())
+    for (std::size_t k = 0; k < motions.size(); ++k) model.host_motion().set_current(k, motions[k]);
+  for (std::uint32_t k = 0; k < lines; ++k) dynamics::assign_state(states[k], model.committed_state(static_cast<int>(k)));
+  model.set_junction_memory(memory);
+  model.refresh();
+}
+}  // namespace
 
 void restore_state(Model& model, std::span<const std::uint8_t> record) {
   const std::size_t expected_size = checkpoint_size(model);
@@ -196,7 +299,9 @@ void restore_state(Model& model, std::span<const std::uint8_t> record) {
     throw InputError(kObject, "point count", mismatch(model.points().size(), points));
   if (lines != model.lines().size())
     throw InputError(kObject, "line count", mismatch(model.lines().size(), lines));
-  if (record.size() != expected_size)
+  // With FAILURE rows the junction part's size follows the record's fired rows (checked below).
+  const bool failures = !model.spec().failures.empty();
+  if (!failures && record.size() != expected_size)
     throw InputError(kObject, "size", mismatch(expected_size, record.size()));
 
   // Parse everything into temporaries first: the model changes only when all of it is valid.
@@ -210,44 +315,23 @@ void restore_state(Model& model, std::span<const std::uint8_t> record) {
     const auto shape = dynamics::line_state_shape(*model.lines()[k].line);
     offset += dynamics::read_line_state(record.subspan(offset, body - offset), shape, states[k]);
   }
-  Model::JunctionMemory memory = model.junction_memory();
-  if (body - offset < 8) throw InputError(kObject, "size", "ends before the junction record");
-  const std::uint32_t free_count = get_u32(record.data() + offset), system_count = get_u32(record.data() + offset + 4);
-  offset += 8;
-  if (free_count != memory.free_points.size())
-    throw InputError(kObject, "free point count", mismatch(memory.free_points.size(), free_count));
-  if (system_count != memory.end_stiffness.size())
-    throw InputError(kObject, "system line count", mismatch(memory.end_stiffness.size(), system_count));
-  if (body - offset != junction_size(memory) - 8)
-    throw InputError(kObject, "size", "of the junction record does not match this model's");
-  for (dynamics::EndMotion& motion : memory.free_points) {
-    for (Eigen::Vector3d* v : {&motion.position, &motion.velocity, &motion.acceleration})
-      for (int c = 0; c < 3; ++c, offset += 8) (*v)[c] = get_f64(record.data() + offset);
-    if (!motion.position.allFinite() || !motion.velocity.allFinite() || !motion.acceleration.allFinite())
-      throw InputError(kObject, "free point motion", "is not finite");
+  const std::vector<Model::FailureRecord> failure_records = read_failures(model, record, body, offset);
+  // The fired rows set which line ends sit on which points, and so the junction part's layout:
+  // they are replayed now and undone if the rest of the record does not fit.
+  const std::vector<Model::FailureRecord> previous_failures = model.failure_records();
+  const Model::JunctionMemory previous_memory = model.junction_memory();
+  if (failures) model.set_failure_records(failure_records);
+  try {
+    if (failures && record.size() != checkpoint_size(model))
+      throw InputError(kObject, "size", mismatch(checkpoint_size(model), record.size()));
+    read_junction_and_apply(model, record, body, offset, get_f64(record.data() + 24), motions, states);
+  } catch (...) {
+    if (failures) {
+      model.set_failure_records(previous_failures);
+      model.set_junction_memory(previous_memory);
+    }
+    throw;
   }
-  memory.steps_since_refresh = static_cast<int>(get_u32(record.data() + offset));
-  memory.last_iterations = static_cast<int>(get_u32(record.data() + offset + 4));
-  memory.steps = static_cast<long>(get_u64(record.data() + offset + 8));
-  offset += 16;
-  for (std::size_t j = 0; j < memory.end_stiffness.size(); ++j) {
-    for (int k = 0; k < 36; ++k, offset += 8) memory.end_stiffness[j].data()[k] = get_f64(record.data() + offset);
-    memory.end_stiffness_dt[j] = get_f64(record.data() + offset);
-    offset += 8;
-  }
-  if (offset != body) throw InputError(kObject, "size", "has trailing bytes after the junction record");
-  const double time = get_f64(record.data() + 24);
-  require_finite(time, kObject, "model time");
-  for (std::size_t k = 0; k < motions.size(); ++k)
-    for (const Eigen::Vector3d* v : {&motions[k].position, &motions[k].velocity, &motions[k].acceleration})
-      if (!v->allFinite()) throw InputError(kObject, "motion of point index " + std::to_string(k), "is not finite");
-
-  model.set_time(time);
-  if (model.host_motion().active())
-    for (std::size_t k = 0; k < motions.size(); ++k) model.host_motion().set_current(k, motions[k]);
-  for (std::uint32_t k = 0; k < lines; ++k) dynamics::assign_state(states[k], model.committed_state(static_cast<int>(k)));
-  model.set_junction_memory(memory);
-  model.refresh();
 }
 
 }  // namespace cabledyn::model

@@ -4,7 +4,8 @@
 // every value a step reads that is not fixed at construction (shared/DESIGN.md "State, commit,
 // checkpoint"): the model time, the committed motion of every point, each line's
 // TensionLineState (dynamics/line_state_io, friction anchors included) and the junction
-// scheme's state of the Free/Connect points (Model::JunctionMemory).
+// scheme's state of the Free/Connect points (Model::JunctionMemory), and which FAILURE rows
+// fired (their reserve points are free points).
 //
 // Record layout (format version 2), every field little-endian whatever the host:
 //   bytes 0-3     magic "CDCK"
@@ -16,6 +17,11 @@
 //   bytes 36-39   number of lines L, uint32
 //   then          P x 9 binary64: committed position, velocity, acceleration of each point
 //   then          L line state records ("CDLS", dynamics/line_state_io.hpp), in line order
+//   then          only in a model with FAILURE rows (docs/line_failure.md): the row count R,
+//                 uint32; per row its state, uint32 (0 not fired, 1 fired by FailTime, 2 by
+//                 FailTen), the time it fired, binary64, and per listed line the end tension it
+//                 detached at, binary64 (NaN: not detached by this row). Restoring replays the
+//                 fired rows, which sets the junction part's layout below
 //   then          number of free points F, uint32; number of system lines S, uint32
 //   then          F x 9 binary64: each free point's committed position, velocity, acceleration
 //   then          steps since the last end-stiffness refresh, int32; the last junction

@@ -54,6 +54,27 @@ struct Model::FreePoint {
     bool end_b{false};  // which end of that line
   };
   std::vector<Attachment> attachments;
+  /// A lower bound of the force scale its junction residual is judged against (N). Zero for a
+  /// deck point; for a reserve point the force it held when it failed or the heaviest element
+  /// of its lines: its own weight is zero and its line-end force tends to zero, so the force
+  /// alone would never scale the residual (docs/line_failure.md).
+  double force_floor{0.0};
+};
+
+/// One FAILURE row at run time: its reserve point and whether it fired.
+struct Model::FailureRuntime {
+  FailureSpec spec;
+  int point{-1};    // index of the failing point in spec_.points
+  int reserve{-1};  // index of the reserve point in spec_.points
+  std::vector<int> lines;  // indices into lines_, in the row's order
+  bool fired{false};
+};
+
+/// The line ends and free points as the deck gave them, before any failure (for replay).
+struct Model::InitialTopology {
+  std::vector<int> point_a, point_b;  // per line
+  std::vector<FreePoint> free_points;  // the deck's free points (their attachments)
+  std::vector<int> system_lines;
 };
 
 /// The state the junction scheme advances: every free point and every system line.

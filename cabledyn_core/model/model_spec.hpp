@@ -87,6 +87,19 @@ struct HermiteSettings {
   double max_strain{0.5};
 };
 
+/// A FAILURE row (docs/line_failure.md): the listed lines' ends at `point` detach onto a reserve
+/// free point (massless, no volume; id = largest point id + row number) when t >= time (time >
+/// 0) or when a listed line's end tension there reaches `tension` (tension > 0), whichever
+/// comes first; a row fires at most once.
+struct FailureSpec {
+  int id{0};
+  int point{0};            ///< id of the point the ends detach from
+  std::vector<int> lines;  ///< ids of lines with an end on `point`
+  double time{0.0};        ///< s; 0 disables the time trigger
+  double tension{0.0};     ///< N; 0 disables the tension trigger
+  int deck_line{0};
+};
+
 /// Prescribed motion of one point at one time of the dtM grid.
 struct MotionSample {
   double time{0.0};
@@ -126,6 +139,8 @@ struct ModelSpec {
   std::shared_ptr<const object::RigidMotionSource> vessel;
   Eigen::Vector3d vessel_reference{Eigen::Vector3d::Zero()};  ///< vesselRef, m
   std::vector<BodySpec> bodies;
+  /// FAILURE rows, in row order. The model appends one reserve point per row to its points.
+  std::vector<FailureSpec> failures;
 };
 
 }  // namespace cabledyn::model

@@ -181,13 +181,16 @@ TEST(LineFailure, TensionTriggerFiresOnTheFirstStepAtOrAboveFailTen) {
   while (model.failure_events().empty() && step < probe_tension.size() - 1) {
     model.advance(dt);
     ++step;
-    if (model.failure_events().empty()) EXPECT_LT(end_tension(model, 1, false), fail_tension);
+    if (model.failure_events().empty()) {
+      EXPECT_LT(end_tension(model, 1, false), fail_tension);
+    }
   }
   ASSERT_EQ(model.failure_events().size(), 1u);
   const FailureEvent& event = model.failure_events().front();
   std::printf("tension trigger: static %.6e N, peak %.6e N, FailTen %.6e N; step %zu (t = %.2f s) at %.6e N, the "
               "step before %.6e N; fired on step %zu at %.6e N\n",
-              static_tension, peak, fail_tension, expected_step, expected_step * dt, probe_tension[expected_step],
+              static_tension, peak, fail_tension, expected_step, static_cast<double>(expected_step) * dt,
+              probe_tension[expected_step],
               probe_tension[expected_step - 1], step, event.ends.at(0).tension);
   EXPECT_TRUE(event.by_tension);
   EXPECT_EQ(step, expected_step);

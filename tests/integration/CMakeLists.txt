@@ -124,6 +124,13 @@ cabledyn_driver_test(driver.single_catenary_example_writes_line_files "${PROJECT
 cabledyn_driver_test(driver.missing_output_directory_is_refused "${PROJECT_SOURCE_DIR}/examples/single_catenary" 1
   ARGS single_catenary.dat ${RUN_DIR}/no/such/dir/root
   STDERR "cannot write output files at .* \\(check that the directory exists and is writable\\)")
+# FAILURE rows (docs/line_failure.md): the event line on stdout, the run summary's count and the
+# record file; the reserve points' channels are valid OUTPUTS.
+cabledyn_driver_test(driver.line_failure_is_reported_and_recorded "${CMAKE_CURRENT_SOURCE_DIR}/decks" 0
+  ARGS buoy_line_failure.dat ${RUN_DIR}/line_failure
+  STDOUT "CableDyn: FAILURE 1 triggered at t = 5.0000 s, detaching line end\\(s\\) onto reserve point 5: line 1 End A from point 4 at tension [ 0-9.E+]+ N \\(FailTime reached\\)|Line failures: 1 of 2 FAILURE row\\(s\\) fired, recorded in .*line_failure.failures.json|converged run written to"
+  FILE ${RUN_DIR}/line_failure.failures.json
+  FILE_MATCH "\"schema\": \"cabledyn-failures-v1\"|\"rows\": 2|\"id\": 1, \"point\": 4, \"reserve_point\": 5, \"time\": +[0-9.E+-]+, \"trigger\": \"FailTime\", \"ends\": ..\"line\": 1, \"end\": \"A\"")
 # A deck named like a result file of the root it is run with.
 configure_file("${PROJECT_SOURCE_DIR}/examples/single_catenary/single_catenary.dat" "${RUN_DIR}/case.out" COPYONLY)
 cabledyn_driver_test(driver.output_root_may_not_overwrite_the_deck "${RUN_DIR}" 1

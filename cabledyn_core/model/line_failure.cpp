@@ -65,6 +65,9 @@ void Model::build_failures() {
     if (failure.lines.empty()) throw InputError(name, "Line(s)", "lists no line");
     for (const int id : failure.lines) {
       const int l = line_index(id);
+      if (l < 0 && hermite_line_index(id) >= 0)
+        throw InputError(name, "Line(s)", "lists a finite-EI line: FAILURE detaches EI = 0 lines only",
+                         std::to_string(id));
       if (l < 0) throw InputError(name, "Line(s)", "refers to a line that does not exist", std::to_string(id));
       if (lines_[l]->point_a != row.point && lines_[l]->point_b != row.point)
         throw InputError(name, "Line(s)", "lists line " + std::to_string(id) + ", which is not attached to point " +

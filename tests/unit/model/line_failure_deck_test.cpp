@@ -102,6 +102,22 @@ TEST(LineFailureDeck, StaggeredSchemeIsRefusedByName) {
   } catch (const deck::DeckError& error) {
     EXPECT_NE(std::string(error.what()).find("bodyScheme staggered"), std::string::npos) << error.what();
   }
+  // Without deck Free points the reserve points alone make it a free-point deck.
+  std::string held = deck_text(row, "staggered bodyScheme\n");
+  const std::string free_row = "4     Free      0.0      0.0       -42.0     5000    20     30     1";
+  held.replace(held.find(free_row), free_row.size(), "4     Fixed     0.0      0.0       -42.0     0       0      0      0");
+  try {
+    deck_to_spec(deck::parse_deck(held, "failure.dat"));
+    FAIL() << "bodyScheme staggered with FAILURE rows ran";
+  } catch (const deck::DeckError& error) {
+    EXPECT_NE(std::string(error.what()).find("bodyScheme staggered with FAILURE rows (the reserve points run on the "
+                                             "monolithic scheme) is not supported yet"),
+              std::string::npos)
+        << error.what();
+  }
+  // The same deck on the default scheme runs.
+  held.replace(held.find("staggered bodyScheme\n"), 21, "");
+  EXPECT_NO_THROW(deck_to_spec(deck::parse_deck(held, "failure.dat")));
 }
 
 TEST(LineFailureDeck, OriginalRigid6LineBreakDecksAreRefusedByTheirBodies) {

@@ -241,7 +241,8 @@ std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck) {
   // FAILURE rows run on the monolithic junction scheme (their reserve points are free points).
   if (!deck.failures.empty() && !has_free_points && deck.options.body_scheme.value == deck::BodyScheme::kStaggered)
     out.push_back(unsupported(deck.options.body_scheme.line,
-                              "bodyScheme staggered with FAILURE rows (the reserve points run on the monolithic scheme)",
+                              "bodyScheme staggered with FAILURE rows (the reserve points run on the "
+                              "monolithic scheme)",
                               kLaterPoints));
   for (const deck::LineType& type : deck.line_types) {
     if (!std::holds_alternative<deck::LinearStiffness>(type.ea))

@@ -46,8 +46,6 @@ std::string failure_event_text(const FailureEvent& event) {
   return text + (event.by_tension ? " (FailTen reached)" : " (FailTime reached)");
 }
 
-int Model::reserve_point_index(int row) const { return failures_.at(static_cast<std::size_t>(row)).reserve; }
-
 void Model::build_failures() {
   if (spec_.failures.empty()) return;
   int largest_id = 0;
@@ -94,7 +92,8 @@ void Model::build_failures() {
     std::size_t detachable = 0;
     for (const FreePoint::Attachment& attachment : free.attachments)
       for (const FailureRuntime& row : rows)
-        if (row.point == free.point && std::find(row.lines.begin(), row.lines.end(), attachment.line) != row.lines.end()) {
+        if (row.point == free.point &&
+            std::find(row.lines.begin(), row.lines.end(), attachment.line) != row.lines.end()) {
           ++detachable;
           break;
         }
@@ -223,7 +222,8 @@ void Model::set_failure_records(const std::vector<FailureRecord>& records) {
   }
   const std::size_t deck_free = initial_topology_->free_points.size();
   free_points_.resize(deck_free);
-  for (std::size_t k = 0; k < deck_free; ++k) free_points_[k].attachments = initial_topology_->free_points[k].attachments;
+  for (std::size_t k = 0; k < deck_free; ++k)
+    free_points_[k].attachments = initial_topology_->free_points[k].attachments;
   for (FailureRuntime& row : failures_) {
     row.fired = false;
     free_of_point_[row.reserve] = -1;

@@ -179,8 +179,6 @@ class Model {
   const JunctionStats& junction_stats() const noexcept { return junction_stats_; }
   /// The FAILURE rows that fired so far, in firing order (model/line_failure.cpp).
   const std::vector<FailureEvent>& failure_events() const noexcept { return failure_events_; }
-  /// Index into points() of FAILURE row r's reserve point.
-  int reserve_point_index(int row) const;
 
   // ---- Host coupling and checkpoints (the C ABI). The logic is in model/host_motion.*,
   // model/model_checkpoint.* and model/coupled_derivatives.*; these members give it access.

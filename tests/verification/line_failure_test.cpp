@@ -120,7 +120,8 @@ TEST(LineFailure, ThreeLineBuoyLosingALineDriftsToTheTwoLineEquilibrium) {
               "  drift before the failure %.2e m; line 1 free end at z = %.3f m, end tension %.3e N "
               "(%.2e of its intact %.3e N); buoy force %.2e N\n",
               intact.x(), intact.y(), intact.z(), expected.x(), expected.y(), expected.z(), shift, window, settled.x(),
-              settled.y(), settled.z(), error, error / shift, late_swing, travel, before, free_end.z(), free_end_tension,
+              settled.y(), settled.z(), error, error / shift, late_swing, travel, before, free_end.z(),
+              free_end_tension,
               free_end_tension / intact_tension, intact_tension, model.points()[3].force.norm());
   EXPECT_LT(before, 1e-6);  // at rest at its three-line balance until the failure
   EXPECT_GT(shift, 20.0);

@@ -105,7 +105,8 @@ TEST(LineFailureDeck, StaggeredSchemeIsRefusedByName) {
   // Without deck Free points the reserve points alone make it a free-point deck.
   std::string held = deck_text(row, "staggered bodyScheme\n");
   const std::string free_row = "4     Free      0.0      0.0       -42.0     5000    20     30     1";
-  held.replace(held.find(free_row), free_row.size(), "4     Fixed     0.0      0.0       -42.0     0       0      0      0");
+  held.replace(held.find(free_row), free_row.size(),
+               "4     Fixed     0.0      0.0       -42.0     0       0      0      0");
   try {
     deck_to_spec(deck::parse_deck(held, "failure.dat"));
     FAIL() << "bodyScheme staggered with FAILURE rows ran";

@@ -195,5 +195,5 @@ if(EXISTS "${SHARED_ROOT}/cabledyn_decks" AND EXISTS "${SHARED_ROOT}/moordyn_dec
     COMMAND ${CMAKE_COMMAND} -DDRIVER=$<TARGET_FILE:cabledyn_driver> -DSHARED=${SHARED_ROOT}
             -DRUN_DIR=${RUN_DIR}/shared -P "${CMAKE_CURRENT_SOURCE_DIR}/every_shared_deck.cmake")
   set_tests_properties(driver.every_shared_deck_checks_and_runs_or_is_refused_by_name PROPERTIES
-    LABELS integration TIMEOUT 900)
+    LABELS integration TIMEOUT 1800)  # ~5 min on a quiet machine; a shared one doubles it
 endif()

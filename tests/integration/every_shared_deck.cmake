@@ -2,8 +2,10 @@
 #   cabledyn check <deck>        must exit 0 (MoorDyn's time_schemes.txt template: exit 1 naming
 #                                its placeholder);
 #   cabledyn <deck> <RUN_DIR>/x  must exit 0, or 1/2 with a named message ("deck line N: ..." or
-#                                "CableDyn_driver: <reason>"), within 300 s: never a crash, a hang
-#                                or an unnamed error.
+#                                "CableDyn_driver: <reason>"), within 600 s: never a crash, a hang
+#                                or an unnamed error. (The bound catches hangs; the slowest deck,
+#                                lazy_wave_vessel_rao.dat, needs about 185 s of CPU, so 300 s was
+#                                exceeded whenever the machine was shared.)
 # A deck is a .dat/.txt file with a recognised section header. MoorDyn's test decks run from
 # moordyn_decks/tests, the directory its test program runs in (their SeafloorFile is relative
 # to it). The outcome of every deck is printed (and written to <RUN_DIR>/summary.txt).
@@ -40,7 +42,7 @@ foreach(path IN LISTS candidates)
     string(APPEND failures "check ${name}: exit ${code}\n${err}\n")
   endif()
   string(MAKE_C_IDENTIFIER "${name}" stem)
-  execute_process(COMMAND "${DRIVER}" "${path}" "${RUN_DIR}/${stem}" WORKING_DIRECTORY "${folder}" TIMEOUT 300
+  execute_process(COMMAND "${DRIVER}" "${path}" "${RUN_DIR}/${stem}" WORKING_DIRECTORY "${folder}" TIMEOUT 600
     RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(code STREQUAL "0")
     string(APPEND summary "${name}: runs\n")

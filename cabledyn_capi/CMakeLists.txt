@@ -8,6 +8,7 @@ add_library(cabledyn SHARED
   capi_step.cpp
   capi_queries.cpp
   capi_checkpoint.cpp
+  capi_control.cpp
   # The MoorDyn v2 face (include/cabledyn/moordyn/).
   moordyn_system.cpp
   moordyn_lifecycle.cpp

@@ -34,7 +34,7 @@ std::string path_argument(const char* text, int length, const char* function) {
 
 // Deck content the C ABI cannot run (docs/capi.md "CableDyn_InitDeck"): the host owns the
 // motion and the waves. Shared with the MoorDyn face (capi_session.hpp).
-void cabledyn::capi::refuse_host_owned_features(const cabledyn::deck::Deck& deck) {
+void cabledyn::capi::refuse_host_owned_features(const cabledyn::deck::Deck& deck, bool host_sets_controls) {
   const auto& options = deck.options;
   if (options.motion_file.value)
     throw InputError("deck line " + std::to_string(options.motion_file.line), "motionFile",
@@ -49,7 +49,8 @@ void cabledyn::capi::refuse_host_owned_features(const cabledyn::deck::Deck& deck
                        std::string("is not supported through the C ABI (") + where + ")");
   };
   refuse_section(deck.failures, "FAILURE", "line failures run in the standalone driver and the OpenFAST module");
-  refuse_section(deck.controls, "CONTROL", "active line control runs in the OpenFAST module");
+  if (!host_sets_controls)
+    refuse_section(deck.controls, "CONTROL", "this face has no control-channel call: CableDyn_SetLineControl sets them");
   refuse_section(deck.turbines, "TURBINES", "FAST.Farm turbine points run in the OpenFAST module");
   for (const cabledyn::deck::Point& point : deck.points) {
     using Kind = cabledyn::deck::PointKind;
@@ -76,8 +77,9 @@ int init_deck(Handle& handle, const char* deck_path, int deck_path_len) {
   const std::string path = path_argument(deck_path, deck_path_len, function);
   cabledyn::deck::ParseSettings settings;
   settings.use = cabledyn::deck::DeckUse::kStandalone;
+  settings.host_sets_controls = true;  // CONTROL channels: CableDyn_SetLineControl
   const cabledyn::deck::Deck deck = cabledyn::deck::read_deck(path, settings);
-  cabledyn::capi::refuse_host_owned_features(deck);
+  cabledyn::capi::refuse_host_owned_features(deck, true);
   cabledyn::model::ModelSpec spec = cabledyn::model::deck_to_spec(deck);
   // Bending cables run standalone; the ABI's layout and checkpoint do not carry them yet.
   if (!spec.hermite_lines.empty())

@@ -37,7 +37,7 @@ struct Session {
 /// Throws InputError naming the deck line for deck content no host-coupled face runs (the
 /// host owns the motion and the sea clock; line failure, control, turbines, bodies, vessels).
 /// Defined in capi_init.cpp; the MoorDyn face applies the same rules.
-void refuse_host_owned_features(const deck::Deck& deck);
+void refuse_host_owned_features(const deck::Deck& deck, bool host_sets_controls = false);
 
 /// A session over a model whose statics and initial accelerations are solved: host motion
 /// activated at the points' positions, soft non-convergence committed, layout built.
@@ -53,9 +53,5 @@ void apply_coupled_motion(Session& session, const double* q, const double* v, co
 /// not finite.
 void coupled_loads(Session& session, double* loads);
 
-/// Refuses (InputError naming the deck line) what a host-driven model cannot run: a motionFile,
-/// waves and wave trains, FAILURE/CONTROL/TURBINES, Turbine, Free and Connect points, BODIES,
-/// vesselMotion/vesselRAO (docs/capi.md "CableDyn_InitDeck"; defined in capi_init.cpp).
-void refuse_host_owned_features(const deck::Deck& deck);
 
 }  // namespace cabledyn::capi

@@ -100,6 +100,7 @@ void CableDyn_Step(void* handle, double dt, const double* q_coupled, const doubl
     } catch (...) {
       // Nothing was committed: drop the targets so the model reads as it was at t.
       motion.discard_targets();
+      model.line_control().discard_targets(model.time());
       throw;
     }
     *converged = model.last_step_converged();

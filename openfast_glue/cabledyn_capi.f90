@@ -31,6 +31,7 @@ module cabledyn_capi
   public :: CableDyn_GetObjectInfo, CableDyn_GetLineValues, CableDyn_GetPointState
   public :: CableDyn_GetBodyState, CableDyn_GetRodState, CableDyn_EvalChannel
   public :: CableDyn_CheckpointSize, CableDyn_Checkpoint, CableDyn_Restore
+  public :: CableDyn_NControlChannels, CableDyn_SetLineControl
   public :: cabledyn_last_error, cabledyn_check, cabledyn_init_deck
 
   interface
@@ -229,6 +230,20 @@ module cabledyn_capi
       type(c_ptr), value :: handle
       integer(c_int8_t), intent(in) :: buffer(*)
       integer(c_int64_t), value :: buffer_len
+      integer(c_int), intent(out) :: err_stat
+    end subroutine
+    ! Active line control (ABI 1.3): ServoDyn's CableDeltaL / CableDeltaLdot by channel.
+    subroutine CableDyn_NControlChannels(handle, n_channels, err_stat) bind(C, name="CableDyn_NControlChannels")
+      import :: c_ptr, c_int
+      type(c_ptr), value :: handle
+      integer(c_int), intent(out) :: n_channels, err_stat
+    end subroutine
+    subroutine CableDyn_SetLineControl(handle, n_channels, delta_l, delta_l_dot, err_stat) &
+        bind(C, name="CableDyn_SetLineControl")
+      import :: c_ptr, c_int, c_double
+      type(c_ptr), value :: handle
+      integer(c_int), value :: n_channels
+      real(c_double), intent(in) :: delta_l(*), delta_l_dot(*)
       integer(c_int), intent(out) :: err_stat
     end subroutine
   end interface

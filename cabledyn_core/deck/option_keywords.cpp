@@ -109,6 +109,8 @@ constexpr std::array kSpellings{
     CD_OPTION("ramp_time", kRampTime, "rampTime", S),
     CD_OPTION("tRamp", kRampTime, "rampTime", S),
     CD_OPTION("motionFile", kMotionFile, "motionFile", S),
+    CD_OPTION("controlFile", kControlFile, "controlFile", S),
+    CD_OPTION("control_file", kControlFile, "controlFile", S),
     CD_OPTION("vesselMotion", kVesselMotion, "vesselMotion", S),
     CD_OPTION("vesselRAO", kVesselRao, "vesselRAO", S),
     CD_OPTION("vesselRef", kVesselRef, "vesselRef", S),

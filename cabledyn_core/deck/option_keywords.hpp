@@ -15,7 +15,7 @@ enum class OptionId {
   kAdaptiveMesh, kAlphaForceBlend, kCableStatics, kAxialQuadratureOrder,
   kBendingQuadratureOrder, kTensileSafety, kTensileStrainTolerance, kCableLoadFeedback,
   kCurrent, kWaves, kWaveTrain, kStreamOrder, kNModes, kWaveSeed, kWaveSpreading,
-  kWaveDirections, kWaveComponents, kRampTime, kMotionFile, kVesselMotion, kVesselRao,
+  kWaveDirections, kWaveComponents, kRampTime, kMotionFile, kControlFile, kVesselMotion, kVesselRao,
   kVesselRef, kWaterKin, kDtWave, kCurrents,
   // MoorDyn compatibility (accepted and ignored).
   kTScheme, kDtIc, kTMaxIc, kCdScaleIc, kThreshIc, kWriteLog, kDtOut, kCfl, kFileIc,

@@ -158,6 +158,9 @@ struct Options {
   Setting<double> ramp_time{0.0};           ///< rampTime (ramp_time, tRamp), s
   Setting<std::optional<FilePath>> motion_file;    ///< absent or disabled by `0`/`none`
   Setting<std::optional<FilePath>> vessel_motion;
+  /// controlFile (control_file): Delta L time series of the CONTROL channels, standalone (a
+  /// CableDyn-C++ extension); absent or disabled by `0`/`none`.
+  Setting<std::optional<FilePath>> control_file;
   Setting<std::optional<FilePath>> vessel_rao;
   Setting<Vec3> vessel_ref{{0.0, 0.0, 0.0}};  ///< vesselRef x|y|z, m
   Setting<WaterKinSpec> water_kin;          ///< WaterKin (WaveKin)

@@ -333,6 +333,7 @@ void read_scalar(OptionRow& option, const detail::OptionKeyword& keyword, const 
       return integer_in(option, v, o.wave_components, 2, 100000, "an integer from 2 to 100000");
     case OptionId::kRampTime: return real_in(option, v, o.ramp_time, non_negative, ">= 0 (0 disables the ramp)");
     case OptionId::kMotionFile: return path_in(option, v, o.motion_file, true);
+    case OptionId::kControlFile: return path_in(option, v, o.control_file, true);
     case OptionId::kVesselMotion: return path_in(option, v, o.vessel_motion, true);
     case OptionId::kVesselRao: return path_in(option, v, o.vessel_rao, true);
     case OptionId::kVesselRef: return read_vessel_ref(option, v);

@@ -280,7 +280,7 @@ Deck parse_deck(std::string_view text, std::string file_name, const ParseSetting
   Reporter reporter(Reporter::Mode::kThrowFirst, file_name);
   DroppedIds dropped;
   Deck deck = read_text(text, std::move(file_name), reporter, dropped);
-  validate_deck(deck, settings.use, reporter, dropped);
+  validate_deck(deck, settings.use, reporter, dropped, settings.host_sets_controls);
   return deck;
 }
 
@@ -301,7 +301,7 @@ CheckReport check_deck_text(std::string_view text, std::string file_name, const 
   DroppedIds dropped;
   CheckReport report;
   report.deck = read_text(text, std::move(file_name), reporter, dropped);
-  validate_deck(*report.deck, settings.use, reporter, dropped);
+  validate_deck(*report.deck, settings.use, reporter, dropped, settings.host_sets_controls);
   report.diagnostics = reporter.diagnostics();
   return report;
 }
@@ -317,7 +317,7 @@ CheckReport check_deck(const std::filesystem::path& path, const ParseSettings& s
   }
   DroppedIds dropped;
   report.deck = read_text(text, path.string(), reporter, dropped);
-  validate_deck(*report.deck, settings.use, reporter, dropped);
+  validate_deck(*report.deck, settings.use, reporter, dropped, settings.host_sets_controls);
   if (settings.check_files) {
     resolve_moordyn_seafloor_path(*report.deck);
     check_auxiliary_files(*report.deck, reporter);

@@ -30,6 +30,9 @@ struct ParseSettings {
   DeckUse use{DeckUse::kAny};
   /// read_deck/check_deck only: report auxiliary files that cannot be opened.
   bool check_files{true};
+  /// The caller sets the CONTROL channels itself (the C ABI's CableDyn_SetLineControl): a
+  /// CONTROL deck then needs no controlFile.
+  bool host_sets_controls{false};
 };
 
 /// Parses and validates a deck's text. file_name is used in messages and, through its

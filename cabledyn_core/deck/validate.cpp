@@ -150,6 +150,8 @@ void validate_for_use(Validation& v) {
                              "supplies the waves");
     if (o.motion_file.value) v.error(o.motion_file.line, "OPTION motionFile is forbidden in a coupled deck: the host owns the coupled motion");
     if (o.vessel_motion.value) v.error(o.vessel_motion.line, "OPTION vesselMotion is not supported in a coupled deck");
+    if (o.control_file.value)
+      v.error(o.control_file.line, "OPTION controlFile is forbidden in a coupled deck: the host sets the CONTROL channels");
     if (o.vessel_rao.value) v.error(o.vessel_rao.line, "OPTION vesselRAO is not supported in a coupled deck");
     if (o.water_kin.value.kind == WaterKinSpec::Kind::kMoorDynC3 || o.water_kin.value.kind == WaterKinSpec::Kind::kMoorDynC7)
       v.error(o.water_kin.line, "OPTION WaterKin 3/7 (MoorDyn-C file kinematics) is standalone only");
@@ -183,6 +185,7 @@ void validate_for_use(Validation& v) {
     need(o.waves.value.model != WaveSpec::Model::kNone, o.waves.line, "OPTION waves requires");
     need(!o.wave_trains.empty(), o.wave_trains.empty() ? 0 : o.wave_trains.front().line, "OPTION wavetrain requires");
     need(o.motion_file.value.has_value(), o.motion_file.line, "OPTION motionFile requires");
+    need(o.control_file.value.has_value(), o.control_file.line, "OPTION controlFile requires");
     need(o.vessel_motion.value.has_value(), o.vessel_motion.line, "OPTION vesselMotion requires");
     need(o.vessel_rao.value.has_value(), o.vessel_rao.line, "OPTION vesselRAO requires");
     // MoorDyn decks carry their seabed friction for the host's time-domain run; a still-water
@@ -219,11 +222,21 @@ void validate_for_use(Validation& v) {
       }
     }
   }
+  // CableDyn-C++ extension: a CONTROL deck runs standalone with its channels read from a
+  // controlFile (the original refuses CONTROL here); a host through the C ABI sets them.
+  bool has_control = false;
   for (const SectionHeader& header : deck.headers)
-    if (header.kind == SectionKind::kControl) {
-      v.error(header.line, "this entry point does not support the CONTROL section");
-      break;
+    if (header.kind == SectionKind::kControl && !has_control) {
+      has_control = true;
+      if (!o.control_file.value && !v.host_sets_controls)
+        v.error(header.line, "this entry point does not support the CONTROL section without OPTION controlFile "
+                             "(the Delta L time series of its channels: <path> controlFile, docs/options.md)");
     }
+  if (o.control_file.value && deck.controls.empty())
+    v.error(o.control_file.line, "OPTION controlFile needs a CONTROL section assigning its channels to lines");
+  if (o.control_file.value && v.host_sets_controls)
+    v.error(o.control_file.line, "OPTION controlFile is not read through the C ABI: the host sets the CONTROL "
+                                 "channels (CableDyn_SetLineControl)");
   if (o.water_kin.value.kind == WaterKinSpec::Kind::kSeaState)
     v.error(o.water_kin.line, "WaterKin WaveKinMod 2/SEASTATE is coupled-only");
   if (o.water_kin.value.kind == WaterKinSpec::Kind::kMoorDynC1)
@@ -266,8 +279,9 @@ void validate_for_use(Validation& v) {
 
 }  // namespace detail
 
-void validate_deck(const Deck& deck, DeckUse use, Reporter& reporter, const DroppedIds& dropped) {
-  detail::Validation v{deck, use, reporter, dropped, {}};
+void validate_deck(const Deck& deck, DeckUse use, Reporter& reporter, const DroppedIds& dropped,
+                   bool host_sets_controls) {
+  detail::Validation v{deck, use, reporter, dropped, {}, host_sets_controls};
   for (const Line& line : deck.lines)
     for (const LineSection& section : line.sections) v.used_line_types.insert(to_upper(section.type_name));
   detail::validate_line_types(v);
@@ -308,6 +322,7 @@ void resolve_moordyn_seafloor_path(Deck& deck) {
 void check_auxiliary_files(const Deck& deck, Reporter& reporter) {
   const Options& o = deck.options;
   if (o.motion_file.value) check_file(reporter, o.motion_file.line, "motionFile", o.motion_file.value->resolved);
+  if (o.control_file.value) check_file(reporter, o.control_file.line, "controlFile", o.control_file.value->resolved);
   if (o.vessel_motion.value)
     check_file(reporter, o.vessel_motion.line, "vesselMotion file", o.vessel_motion.value->resolved);
   if (o.vessel_rao.value) check_file(reporter, o.vessel_rao.line, "vesselRAO file", o.vessel_rao.value->resolved);

@@ -32,8 +32,10 @@ struct DroppedIds {
 
 /// Reports every problem of the deck through reporter (which throws on the first one in
 /// throwing mode). Messages name the row's deck line and the value.
+/// host_sets_controls: the caller sets the CONTROL channels (the C ABI), so a standalone-use
+/// CONTROL deck needs no controlFile (and may not name one).
 void validate_deck(const Deck& deck, DeckUse use, Reporter& reporter,
-                   const DroppedIds& dropped = {});
+                   const DroppedIds& dropped = {}, bool host_sets_controls = false);
 
 /// MoorDyn resolves SeafloorFile against the working directory, we against the deck's: a
 /// relative bathymetry path that does not open from the deck's directory but opens from the

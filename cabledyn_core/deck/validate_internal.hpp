@@ -18,6 +18,8 @@ struct Validation {
   Reporter& reporter;
   const DroppedIds& dropped;
   std::set<std::string> used_line_types;  ///< upper-case names referenced by a line section
+  /// The caller sets the CONTROL channels itself (the C ABI): no controlFile needed.
+  bool host_sets_controls{false};
 
   void error(int line, const std::string& message) { reporter.error(line, message); }
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <string>
 
 #include "cabledyn_core/base/errors.hpp"
@@ -50,7 +51,7 @@ LineStateShape line_state_shape(const line::TensionLine& line) {
 }
 
 std::size_t line_state_record_size(const LineStateShape& shape) {
-  return kHeaderSize + 8 * (3 * static_cast<std::size_t>(shape.dofs) + static_cast<std::size_t>(shape.anchors));
+  return kHeaderSize + 8 * (3 * static_cast<std::size_t>(shape.dofs) + static_cast<std::size_t>(shape.anchors) + 3);
 }
 
 void write_line_state(const TensionLineState& state, std::vector<std::uint8_t>& blob) {
@@ -70,6 +71,9 @@ void write_line_state(const TensionLineState& state, std::vector<std::uint8_t>& 
   put_vector(state.v, blob);
   put_vector(state.a, blob);
   put_vector(state.friction_anchors, blob);
+  put_f64(state.end_a_element.controlled ? 1.0 : 0.0, blob);
+  put_f64(state.end_a_element.length, blob);
+  put_f64(state.end_a_element.rate, blob);
 }
 
 std::size_t read_line_state(std::span<const std::uint8_t> bytes, const LineStateShape& shape,
@@ -95,6 +99,12 @@ std::size_t read_line_state(std::span<const std::uint8_t> bytes, const LineState
   get_vector(p, shape.dofs, state.v);
   get_vector(p, shape.dofs, state.a);
   get_vector(p, shape.anchors, state.friction_anchors);
+  const double controlled = get_f64(p), length = get_f64(p + 8), rate = get_f64(p + 16);
+  if ((controlled != 0.0 && controlled != 1.0) || !std::isfinite(rate) || !std::isfinite(length) ||
+      (controlled == 1.0 && !(length > 0.0)))
+    throw InputError(kObject, "", "holds an invalid End-A element length (flag, length, rate)",
+                     format_value(controlled) + ", " + format_value(length) + ", " + format_value(rate));
+  state.end_a_element = {controlled == 1.0, length, rate};
   return size;
 }
 

@@ -24,11 +24,20 @@ double band_inf_norm(const math::BandMatrix& matrix) {
 
 }  // namespace
 
+line::ElementLength alpha_level_element(const line::TensionLine& line, const GeneralisedAlpha& s,
+                                        const line::ElementLength& committed, const line::ElementLength& next) {
+  if (!next.controlled) return {};
+  const line::ElementLength from = committed.controlled ? committed : line.end_a_element();
+  return {true, (1.0 - s.alpha_f) * next.length + s.alpha_f * from.length,
+          (1.0 - s.alpha_f) * next.rate + s.alpha_f * from.rate};
+}
+
 void assign_state(const TensionLineState& from, TensionLineState& to) {
   to.q = from.q;
   to.v = from.v;
   to.a = from.a;
   to.friction_anchors = from.friction_anchors;
+  to.end_a_element = from.end_a_element;
 }
 
 EndMotions interpolate(const EndMotions& start, const EndMotions& end, double s) {
@@ -37,7 +46,12 @@ EndMotions interpolate(const EndMotions& start, const EndMotions& end, double s)
                      (1.0 - s) * a.velocity + s * b.velocity,
                      (1.0 - s) * a.acceleration + s * b.acceleration};
   };
-  return {mix(start.a, end.a), mix(start.b, end.b)};
+  line::ElementLength element = end.end_a_element;
+  if (start.end_a_element.controlled && end.end_a_element.controlled) {
+    element.length = (1.0 - s) * start.end_a_element.length + s * end.end_a_element.length;
+    element.rate = (1.0 - s) * start.end_a_element.rate + s * end.end_a_element.rate;
+  }
+  return {mix(start.a, end.a), mix(start.b, end.b), element};
 }
 
 void require_converged(const AdvanceReport& report, const std::string& line_name, double t,
@@ -111,19 +125,22 @@ double TensionLineStepper::free_residual_norm() const {
 }
 
 void TensionLineStepper::evaluate_residual(const line::LineKinematicsView& state,
-                                           const Eigen::VectorXd& anchors, double t,
+                                           const Eigen::VectorXd& anchors,
+                                           const line::ElementLength& end_a_element, double t,
                                            std::span<double> element_tension) {
   sample_fluid(state.q, t);
   line::EvaluationOptions options;
   options.hydrodynamics = hydrodynamics_;
   options.time = t;
   options.friction = friction_of(anchors);
+  options.end_a_element = end_a_element;
   line_.evaluate(state, fluid_samples_, options, residual_, nullptr, interior_map_, {},
                  element_tension);
 }
 
 void TensionLineStepper::initialize(TensionLineState& state, const EndMotions& ends, double t) {
   set_ends(ends, state);
+  state.end_a_element = ends.end_a_element;
   if (line_.has_friction()) {
     if (state.friction_anchors.size() == 0) line_.horizontal_positions(state.q, state.friction_anchors);
     if (state.friction_anchors.size() != 2 * line_.node_count())
@@ -132,7 +149,7 @@ void TensionLineStepper::initialize(TensionLineState& state, const EndMotions& e
   }
   state.a.segment(3, free_dofs_).setZero();
   // With a_f = 0, R_f = M_fp a_p - f_f, so M_ff a_f = f_f - M_fp a_p = -R_f.
-  evaluate_residual({state.q, state.v, state.a}, state.friction_anchors, t, {});
+  evaluate_residual({state.q, state.v, state.a}, state.friction_anchors, state.end_a_element, t, {});
   line_.assemble_mass(state.q, fluid_samples_, hydrodynamics_, tangent_, interior_map_);
   const math::LuOutcome outcome = lu_.factorize(tangent_);
   if (!outcome.ok)
@@ -154,6 +171,9 @@ StepOutcome TensionLineStepper::step(const TensionLineState& committed, double t
   options.time = t_alpha;
   // The springs hold their committed anchors through the step (return mapping at its end).
   options.friction = friction_of(committed.friction_anchors);
+  // A commanded End-A length enters at the alpha level like the positions: blended between
+  // the committed length and the commanded one at t + dt, its rate like the velocities.
+  options.end_a_element = alpha_level_element(line_, s, committed.end_a_element, ends_next.end_a_element);
   const line::TangentWeights weights{s.mass_weight(dt), s.stiffness_weight(), s.damping_weight(dt)};
 
   // The Newmark map from a trial q_{n+1} to the alpha-level state; prescribed ends take their
@@ -237,6 +257,7 @@ StepOutcome TensionLineStepper::step(const TensionLineState& committed, double t
   next.q = q_next_;
   next.v = v_next_;
   next.a = a_next_;
+  next.end_a_element = ends_next.end_a_element;
   if (line_.has_friction()) {
     next.friction_anchors = committed.friction_anchors;
     line_.return_map_friction({next.q, next.v, next.a}, next.friction_anchors);
@@ -297,7 +318,7 @@ AdvanceReport TensionLineStepper::advance(TensionLineState& state, double t, dou
 
 Eigen::Matrix<double, 6, 1> TensionLineStepper::end_reactions(const TensionLineState& state,
                                                               double t) {
-  evaluate_residual({state.q, state.v, state.a}, state.friction_anchors, t, {});
+  evaluate_residual({state.q, state.v, state.a}, state.friction_anchors, state.end_a_element, t, {});
   Eigen::Matrix<double, 6, 1> reaction;
   reaction << -residual_.segment<3>(0), -residual_.segment<3>(line_.dof_count() - 3);
   return reaction;
@@ -308,7 +329,7 @@ void TensionLineStepper::tensions(const TensionLineState& state, double t,
                                   std::vector<double>& element_tension) {
   alpha_.a.setZero();  // the line-end force leaves out the end nodes' inertia
   element_tension.resize(line_.element_count());
-  evaluate_residual({state.q, state.v, alpha_.a}, state.friction_anchors, t, element_tension);
+  evaluate_residual({state.q, state.v, alpha_.a}, state.friction_anchors, state.end_a_element, t, element_tension);
   end_force << -residual_.segment<3>(0), -residual_.segment<3>(line_.dof_count() - 3);
 }
 
@@ -321,6 +342,7 @@ EndLoads TensionLineStepper::end_loads_with_derivatives(const TensionLineState& 
   options.hydrodynamics = hydrodynamics_;
   options.time = t;
   options.friction = friction_of(state.friction_anchors);
+  options.end_a_element = state.end_a_element;
 
   math::BandMatrix stiffness(n, width, width), damping(n, width, width), mass(n, width, width);
   Eigen::VectorXd residual(n);

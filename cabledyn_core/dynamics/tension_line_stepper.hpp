@@ -29,12 +29,15 @@ struct EndMotion {
   Eigen::Vector3d acceleration{Eigen::Vector3d::Zero()};
 };
 
-/// Both ends: a is End A (node 0), b is End B (the last node).
+/// Both ends: a is End A (node 0), b is End B (the last node). end_a_element: the commanded
+/// unstretched length and rate of the End-A element at the same time (CONTROL; EI = 0 lines).
 struct EndMotions {
   EndMotion a, b;
+  line::ElementLength end_a_element{};
 };
 
-/// Linear interpolation of both ends' position, velocity and acceleration (s in [0, 1]).
+/// Linear interpolation of both ends' position, velocity and acceleration (s in [0, 1]), and
+/// of the End-A element's commanded length and rate when both motions command it.
 EndMotions interpolate(const EndMotions& start, const EndMotions& end, double s);
 
 /// The committed state of a line: positions, velocities, accelerations of every node, and the
@@ -44,7 +47,17 @@ struct TensionLineState {
   /// Horizontal anchor (x, y) of every node's friction spring (2 n); empty when the line has
   /// no seabed friction. Rolled back with the rest of the state by a failed or halved step.
   Eigen::VectorXd friction_anchors{};
+  /// The End-A element's commanded length and rate at this state (not controlled: meshed).
+  /// A step blends it with the commanded one at the alpha level; outside a step the model
+  /// keeps the line's own End-A length equal to its committed state's.
+  line::ElementLength end_a_element{};
 };
+
+/// The End-A element at a step's alpha level: the committed length (the line's own when the
+/// committed state is not controlled) and the commanded next one blended with alpha_f, the
+/// rates likewise, as the positions and velocities are. Not controlled when next is not.
+line::ElementLength alpha_level_element(const line::TensionLine& line, const GeneralisedAlpha& scheme,
+                                        const line::ElementLength& committed, const line::ElementLength& next);
 
 /// Copies every vector of a state into one of the same sizes (no allocation then).
 void assign_state(const TensionLineState& from, TensionLineState& to);
@@ -145,7 +158,8 @@ class TensionLineStepper {
   void sample_fluid(const Eigen::VectorXd& q, double t);
   /// residual_ at a state (no tangent), the fluid sampled at its positions at time t.
   void evaluate_residual(const line::LineKinematicsView& state, const Eigen::VectorXd& anchors,
-                         double t, std::span<double> element_tension);
+                         const line::ElementLength& end_a_element, double t,
+                         std::span<double> element_tension);
   /// The friction of an evaluation with these anchors (none if the line has no friction).
   line::FrictionEvaluation friction_of(const Eigen::VectorXd& anchors) const;
   AdvanceReport advance_interval(const TensionLineState& start, double t, double dt,

@@ -28,16 +28,20 @@ TensionElementForces evaluate_tension_element(const TensionElementParams& params
 
   const Eigen::Vector3d dv = v.segment<3>(3) - v.segment<3>(0);
   const double damping_rate = params.axial_damping / L0;  // BA / L0
-  out.damping_tension = damping_rate * t.dot(dv);
+  // BA times the strain rate d(l/L0)/dt = (l' - (l/L0) L0') / L0: a length paid out at constant
+  // strain carries no damping tension. L0' = 0 gives MoorDyn's BA/L0 t.(v_b - v_a).
+  const double length_rate = params.unstretched_length_rate;
+  out.damping_tension = damping_rate * (t.dot(dv) - out.strain * length_rate - length_rate);
 
   const double N = out.tension();
   const Eigen::Vector3d force_b = N * t;
   out.internal_force.segment<3>(0) = -force_b;
   out.internal_force.segment<3>(3) = force_b;
 
-  // d(N t)/d r_b = (EA/L0) t t^T + (BA/(L0 l)) t dv^T P + (N/l) P, with P = I - t t^T.
+  // d(N t)/d r_b = (EA/L0 - BA L0'/L0^2) t t^T + (BA/(L0 l)) t dv^T P + (N/l) P,
+  // with P = I - t t^T.
   const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - t * t.transpose();
-  const Eigen::Matrix3d B = (ea_active / L0) * t * t.transpose() +
+  const Eigen::Matrix3d B = (ea_active / L0 - damping_rate * length_rate / L0) * t * t.transpose() +
                             (damping_rate / length) * t * (dv.transpose() * P) +
                             (N / length) * P;
   out.stiffness.block<3, 3>(0, 0) = B;

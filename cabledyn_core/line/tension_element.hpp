@@ -15,6 +15,9 @@ struct TensionElementParams {
   double axial_stiffness{0.0};     ///< EA, N
   double axial_damping{0.0};       ///< BA, N s (resolved; >= 0)
   double mass_per_length{0.0};     ///< rho_A, kg per unstretched m
+  /// dL0/dt, m/s: nonzero only on an element whose length is commanded (CONTROL, End A). The
+  /// damping then acts on the true strain rate d(l/L0)/dt (docs/theory_ei0_line.md).
+  double unstretched_length_rate{0.0};
 };
 
 /// How the elastic law treats compression (eps < 0): the stiffness factor r applied to EA.
@@ -32,7 +35,7 @@ struct TensionElementForces {
   Mat6 stiffness{Mat6::Zero()};       ///< K_q = d f_int / d q (material + geometric + damping)
   Mat6 damping{Mat6::Zero()};         ///< K_v = d f_int / d v
   double elastic_tension{0.0};        ///< T = r EA eps (N), 0 for a slack tension-only element
-  double damping_tension{0.0};        ///< T_d = BA/L0 t.(v_b - v_a), N
+  double damping_tension{0.0};        ///< T_d = BA/L0 (t.(v_b - v_a) - (l/L0) dL0/dt), N
   double strain{0.0};                 ///< eps = l/L0 - 1
   double length{0.0};                 ///< l, stretched chord length, m
   Eigen::Vector3d tangent{Eigen::Vector3d::UnitX()};  ///< t = (r_b - r_a)/l

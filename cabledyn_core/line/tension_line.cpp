@@ -75,21 +75,62 @@ TensionLine::TensionLine(std::string name, const std::vector<LineSection>& secti
     }
   }
 
+  end_a_base_length_ = elements_.front().params.unstretched_length;
   const int nodes = node_count();
   contact_k_.assign(nodes, 0.0);
   contact_c_.assign(nodes, 0.0);
   if (environment_.has_seabed()) {
     const double ratio = environment_.seabed_damping / environment_.seabed_stiffness;
     for (int i = 0; i < nodes; ++i) {
-      const bool has_left = i > 0, has_right = i < element_count();
-      const double k = load::nodal_contact_stiffness(
-          environment_.seabed_stiffness,
-          has_left ? elements_[i - 1].hydro.diameter : 0.0,
-          has_left ? elements_[i - 1].params.unstretched_length : 0.0,
-          has_right ? elements_[i].hydro.diameter : 0.0,
-          has_right ? elements_[i].params.unstretched_length : 0.0);
-      contact_k_[i] = k;
-      contact_c_[i] = k * ratio;
+      contact_k_[i] = contact_stiffness_of(i, end_a_base_length_);
+      contact_c_[i] = contact_k_[i] * ratio;
+    }
+  }
+}
+
+double TensionLine::contact_stiffness_of(int i, double length_a) const {
+  if (!environment_.has_seabed()) return 0.0;
+  const bool has_left = i > 0, has_right = i < element_count();
+  const auto length = [&](int e) { return e == 0 ? length_a : elements_[e].params.unstretched_length; };
+  return load::nodal_contact_stiffness(environment_.seabed_stiffness,
+                                       has_left ? elements_[i - 1].hydro.diameter : 0.0,
+                                       has_left ? length(i - 1) : 0.0,
+                                       has_right ? elements_[i].hydro.diameter : 0.0,
+                                       has_right ? length(i) : 0.0);
+}
+
+double TensionLine::contact_stiffness_in(int i, const EvaluationOptions& options) const {
+  if (i > 1 || !options.end_a_element.controlled) return contact_k_[i];
+  return contact_stiffness_of(i, options.end_a_element.length);
+}
+
+ElementLength TensionLine::end_a_element() const noexcept {
+  const TensionElementParams& params = elements_.front().params;
+  return {end_a_controlled_, params.unstretched_length, params.unstretched_length_rate};
+}
+
+void TensionLine::set_end_a_element(double length, double rate) {
+  if (!std::isfinite(length) || !(length > 0.0))
+    throw InputError(name_, "End-A element unstretched length",
+                     "must stay positive (meshed " + format_value(end_a_base_length_) +
+                         " m): the commanded Delta L would make it non-positive",
+                     format_value(length));
+  require_finite(rate, name_, "End-A element unstretched-length rate");
+  TensionElementData& element = elements_.front();
+  const double change = length - element.params.unstretched_length;
+  element.params.unstretched_length = length;
+  element.params.unstretched_length_rate = rate;
+  end_a_controlled_ = true;
+  total_length_ += change;
+  for (std::size_t i = 1; i < node_arc_length_.size(); ++i) node_arc_length_[i] += change;
+  largest_element_weight_ = 0.0;
+  for (const TensionElementData& e : elements_)
+    largest_element_weight_ = std::max(largest_element_weight_, std::abs(e.submerged_weight) * e.params.unstretched_length);
+  if (environment_.has_seabed()) {
+    const double ratio = environment_.seabed_damping / environment_.seabed_stiffness;
+    for (int i = 0; i < std::min(2, node_count()); ++i) {
+      contact_k_[i] = contact_stiffness_of(i, length);
+      contact_c_[i] = contact_k_[i] * ratio;
     }
   }
 }
@@ -132,8 +173,14 @@ void TensionLine::evaluate(const LineKinematicsView& state, std::span<const env:
   const load::FluidProperties fluid_properties{environment_.water_density, environment_.gravity};
   const bool hydro = options.hydrodynamics && !fluid.empty();
 
+  // The End-A element at an overridden length (a controlled line's step, at its alpha level).
+  TensionElementData end_a = elements_.front();
+  if (options.end_a_element.controlled) {
+    end_a.params.unstretched_length = options.end_a_element.length;
+    end_a.params.unstretched_length_rate = options.end_a_element.rate;
+  }
   for (int e = 0; e < element_count(); ++e) {
-    const TensionElementData& element = elements_[e];
+    const TensionElementData& element = e == 0 ? end_a : elements_[e];
     const Vec6 q = state.q.segment<6>(3 * e);
     const Vec6 v = state.v.segment<6>(3 * e);
     const Vec6 a = state.a.segment<6>(3 * e);

@@ -103,6 +103,14 @@ struct FrictionEvaluation {
   const Eigen::VectorXd* frozen_capacity{nullptr};
 };
 
+/// The commanded unstretched length of a line's End-A element and its rate (CONTROL rows,
+/// spec "Active line control"); not controlled: the element keeps its meshed length.
+struct ElementLength {
+  bool controlled{false};
+  double length{0.0};  ///< L0, m (> 0 when controlled)
+  double rate{0.0};    ///< dL0/dt, m/s
+};
+
 struct EvaluationOptions {
   CompressionLaw law{CompressionLaw::tension_only()};
   /// Scales the external loads (weight, buoyancy, hydrodynamics) and the seabed stiffness:
@@ -112,6 +120,9 @@ struct EvaluationOptions {
   bool hydrodynamics{true};
   double time{0.0};
   FrictionEvaluation friction;
+  /// When controlled: the End-A element is evaluated at this length and rate instead of the
+  /// line's own (a step's alpha level, between the committed and the commanded length).
+  ElementLength end_a_element{};
 };
 
 class TensionLine {
@@ -137,6 +148,17 @@ class TensionLine {
   /// Seabed normal stiffness and damping of each node (N/m, N s/m), from kBot and cBot.
   const std::vector<double>& node_contact_stiffness() const noexcept { return contact_k_; }
   const std::vector<double>& node_contact_damping() const noexcept { return contact_c_; }
+
+  /// The End-A element's meshed (base) unstretched length, m.
+  double end_a_base_length() const noexcept { return end_a_base_length_; }
+  /// The End-A element's current unstretched length and rate; controlled once set.
+  ElementLength end_a_element() const noexcept;
+  /// Sets the End-A element's unstretched length and its rate (CONTROL, spec "Active line
+  /// control"). Its mass, weight, drag and added-mass length, the seabed contact shares of its
+  /// two nodes, the node arc lengths and the line length follow; its BA keeps the resolution of
+  /// the meshed length. Throws InputError naming the line and the value, and leaves the line
+  /// unchanged, unless length is positive and finite and rate finite.
+  void set_end_a_element(double length, double rate);
 
   /// DOF map that keeps every DOF (identity): for end-reaction derivatives.
   std::vector<int> all_dofs_map() const;
@@ -202,6 +224,12 @@ class TensionLine {
                   Eigen::Ref<Eigen::VectorXd> residual, math::BandMatrix* tangent,
                   std::span<const int> dof_map, const TangentWeights& weights) const;
 
+  /// Seabed normal stiffness of node i from its elements' diameters and tributary lengths;
+  /// with the End-A element at length_a (m).
+  double contact_stiffness_of(int i, double length_a) const;
+  /// Node i's contact stiffness in an evaluation (the End-A override moves nodes 0 and 1).
+  double contact_stiffness_in(int i, const EvaluationOptions& options) const;
+
   std::string name_;
   env::Environment environment_;
   std::vector<TensionElementData> elements_;
@@ -209,6 +237,8 @@ class TensionLine {
   std::vector<double> contact_k_;
   std::vector<double> contact_c_;
   double total_length_{0.0};
+  double end_a_base_length_{0.0};
+  bool end_a_controlled_{false};
   double largest_element_weight_{0.0};
   double largest_axial_stiffness_{0.0};
 };

@@ -19,6 +19,17 @@ load::SurfaceContact contact_at(const TensionLine& line, const LineKinematicsVie
                                         line.environment().floor_at(x.x(), x.y()), x, v);
 }
 
+// The same with node i's stiffness given (an evaluation with the End-A element overridden);
+// the damping keeps the cBot / kBot ratio.
+load::SurfaceContact contact_at(const TensionLine& line, const LineKinematicsView& state, int i,
+                                double load_factor, double stiffness) {
+  const Eigen::Vector3d x = state.q.segment<3>(3 * i);
+  const Eigen::Vector3d v = state.v.segment<3>(3 * i);
+  const env::Environment& environment = line.environment();
+  const double damping = stiffness * (environment.seabed_damping / environment.seabed_stiffness);
+  return load::evaluate_surface_contact(load_factor * stiffness, damping, environment.floor_at(x.x(), x.y()), x, v);
+}
+
 // Whether node i carries friction in this evaluation: in contact, or on a capped spring whose
 // capacity is frozen (a potential that acts wherever the node goes).
 bool carries_friction(const TensionLine& line, const EvaluationOptions& options,
@@ -79,14 +90,15 @@ void TensionLine::add_seabed(const LineKinematicsView& state, const EvaluationOp
                              std::span<const int> dof_map, const TangentWeights& weights) const {
   const double lambda = options.load_factor;
   for (int i = 0; i < node_count(); ++i) {
-    const load::SurfaceContact contact = contact_at(*this, state, i, lambda);
+    const double stiffness = contact_stiffness_in(i, options);
+    const load::SurfaceContact contact = contact_at(*this, state, i, lambda, stiffness);
     const bool friction = carries_friction(*this, options, contact);
     if (!contact.active && !friction) continue;
     residual.segment<3>(3 * i) -= contact.force;
     Eigen::Matrix3d block = -(weights.stiffness * contact.d_force_dq + weights.damping * contact.d_force_dv);
     if (friction) {
       load::FrictionNode node;
-      node.stiffness = lambda * contact_k_[i];
+      node.stiffness = lambda * stiffness;
       node.normal_force = contact.normal_force;
       node.mu = environment_.friction;
       node.axis = friction_axis(state.q, i);

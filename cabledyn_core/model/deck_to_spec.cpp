@@ -4,6 +4,7 @@
 #include <sstream>
 #include <variant>
 
+#include "cabledyn_core/deck/control_file.hpp"
 #include "cabledyn_core/deck/diagnostics.hpp"
 #include "cabledyn_core/env/bathymetry_file.hpp"
 #include "cabledyn_core/env/airy_wave.hpp"
@@ -213,7 +214,6 @@ std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck) {
     out.push_back(unsupported(first_line(deck.external_loads), "EXTERNAL LOADS", kLaterPoints));
   if (!deck.turbines.empty()) out.push_back(unsupported(first_line(deck.turbines), "TURBINES", "OpenFAST issue"));
   if (!deck.failures.empty()) out.push_back(unsupported(first_line(deck.failures), "FAILURE", kLaterPoints));
-  if (!deck.controls.empty()) out.push_back(unsupported(first_line(deck.controls), "CONTROL", "OpenFAST issue"));
   if (!deck.attachments.empty()) out.push_back(unsupported(first_line(deck.attachments), "ATTACHMENTS", kLaterBending));
   // END CONNECTIONS: pinned, rotational-spring and Rigid ends run (model/hermite_lines.cpp);
   // the torsion columns do not (no torsion model).
@@ -402,6 +402,11 @@ ModelSpec deck_to_spec(const deck::Deck& deck, std::vector<MotionSample> motion)
   spec.motion = std::move(motion);
   add_bodies(deck, spec);
   add_vessel(deck, spec);
+  // CONTROL channels; standalone their commands come from the controlFile (model/line_control).
+  for (const deck::Control& control : deck.controls) spec.controls.push_back({control.channel, control.line_ids, control.line});
+  for (const deck::ControlRow& row : deck::read_control_file(deck))
+    spec.control_samples.push_back({row.time, row.channel, row.delta_length, row.delta_rate, row.line});
+  if (o.control_file.value) spec.control_file = "controlFile " + o.control_file.value->resolved;
   return spec;
 }
 

@@ -44,6 +44,7 @@ JunctionLoads junction_loads(const line::TensionLine& line, const dynamics::Gene
   line::EvaluationOptions options;
   options.time = t_alpha;
   if (line.has_friction()) options.friction = {line::FrictionMode::kStickSlip, &committed.friction_anchors, nullptr};
+  options.end_a_element = dynamics::alpha_level_element(line, s, committed.end_a_element, next.end_a_element);
   const std::vector<int> all = line.all_dofs_map();
   const int width = line.bandwidth(all);
   math::BandMatrix tangent(n, width, width);
@@ -147,6 +148,7 @@ bool Model::system_attempt(const SystemState& start, double t, double dt, System
       const int free_a = free_of_point_[runtime.point_a], free_b = free_of_point_[runtime.point_b];
       ends.a = free_a >= 0 ? result.points[free_a] : point_motion(runtime.point_a, t + dt);
       ends.b = free_b >= 0 ? result.points[free_b] : point_motion(runtime.point_b, t + dt);
+      ends.end_a_element = control_element(runtime, t + dt);
       const dynamics::StepOutcome outcome = runtime.stepper->step(start.lines[j], t, dt, ends, result.lines[j]);
       last_iterations_ += outcome.iterations;
       if (!outcome.converged) return false;

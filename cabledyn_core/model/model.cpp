@@ -59,6 +59,7 @@ Model::Model(ModelSpec spec, MessageSink* messages)
   for (const LineSpec& line_spec : spec_.lines) {
     auto runtime = std::make_unique<LineRuntime>();
     runtime->spec = line_spec;
+    runtime->index = static_cast<int>(lines_.size());
     runtime->point_a = point_index(line_spec.end_a_point);
     runtime->point_b = point_index(line_spec.end_b_point);
     const std::string name = line_name(line_spec.id);
@@ -109,6 +110,17 @@ Model::Model(ModelSpec spec, MessageSink* messages)
 
   build_hermite_lines();
 
+  // CONTROL channels over the EI = 0 lines (a finite-EI line id is refused by name there).
+  if (!spec_.controls.empty()) {
+    std::vector<int> ids;
+    std::vector<double> base_lengths;
+    for (const auto& runtime : lines_) {
+      ids.push_back(runtime->spec.id);
+      base_lengths.push_back(runtime->line->end_a_base_length());
+    }
+    control_ = LineControl(spec_.controls, spec_.control_samples, spec_.control_file, ids, base_lengths);
+  }
+
   for (const auto& runtime : lines_) {
     LineResult result;
     result.id = runtime->spec.id;
@@ -153,11 +165,23 @@ dynamics::EndMotion Model::point_motion(int index, double t) const {
 }
 
 dynamics::EndMotions Model::end_motions(const LineRuntime& runtime, double t) const {
-  return {point_motion(runtime.point_a, t), point_motion(runtime.point_b, t)};
+  return {point_motion(runtime.point_a, t), point_motion(runtime.point_b, t), control_element(runtime, t)};
+}
+
+line::ElementLength Model::control_element(const LineRuntime& runtime, double t) const {
+  return control_.empty() ? line::ElementLength{} : control_.element_of_line(runtime.index, t);
 }
 
 void Model::solve_statics() {
   time_ = 0.0;
+  // The t = 0 commands shape the static equilibrium (a controlFile may start off zero).
+  if (!control_.empty()) control_.require_positive_lengths(0.0);
+  for (auto& runtime : lines_) {
+    const line::ElementLength element = control_element(*runtime, 0.0);
+    if (!element.controlled) continue;
+    runtime->line->set_end_a_element(element.length, element.rate);
+    runtime->committed.end_a_element = runtime->trial.end_a_element = element;
+  }
   for (std::size_t k = 0; k < lines_.size(); ++k) {
     LineRuntime& runtime = *lines_[k];
     const dynamics::EndMotions ends = end_motions(runtime, 0.0);
@@ -201,6 +225,14 @@ void Model::start_dynamics() {
 void Model::advance(double dt) {
   require_positive(dt, spec_.name, "time step");
   const double t = time_;
+  // CONTROL: the commands at t + dt are checked before anything steps (nothing commits on a
+  // non-positive End-A element); the lines take them at each step's alpha level.
+  if (!control_.empty()) {
+    control_.begin_step(t, t + dt);
+    control_.require_positive_lengths(t + dt);
+    if (messages_)
+      for (std::string& note : control_.large_command_notes(t + dt)) messages_->warning(std::move(note));
+  }
   last_iterations_ = 0;
   last_max_iterations_ = 0;
   last_converged_ = true;
@@ -229,10 +261,30 @@ void Model::advance(double dt) {
       std::swap(lines_[l]->committed, lines_[l]->trial);
   time_ = t + dt;
   if (host_motion_.active()) host_motion_.commit();
+  if (!control_.empty()) control_.commit();
+  refresh_results();
+}
+
+void Model::refresh() {
+  // A restored state carries each controlled line's End-A length: the host's committed
+  // commands follow it (a file's commands are a function of time).
+  if (!control_.empty() && !control_.from_file()) {
+    control_.discard_targets(time_);
+    for (const auto& runtime : lines_) {
+      const int channel = control_.channel_of_line(runtime->index);
+      const line::ElementLength& element = runtime->committed.end_a_element;
+      if (channel > 0 && element.controlled)
+        control_.set_committed(channel, {element.length - runtime->line->end_a_base_length(), element.rate});
+    }
+  }
   refresh_results();
 }
 
 void Model::refresh_results() {
+  // Outside a step a controlled line's own End-A length is its committed state's.
+  for (auto& runtime : lines_)
+    if (runtime->committed.end_a_element.controlled)
+      runtime->line->set_end_a_element(runtime->committed.end_a_element.length, runtime->committed.end_a_element.rate);
   for (auto& point : point_results_) point.force.setZero();
   for (std::size_t k = 0; k < point_results_.size(); ++k)
     point_results_[k].motion = point_motion(static_cast<int>(k), time_);

@@ -20,6 +20,7 @@
 #include "cabledyn_core/dynamics/tension_line_stepper.hpp"
 #include "cabledyn_core/line/tension_line.hpp"
 #include "cabledyn_core/model/host_motion.hpp"
+#include "cabledyn_core/model/line_control.hpp"
 #include "cabledyn_core/model/model_spec.hpp"
 #include "cabledyn_core/model/prescribed_motion.hpp"
 #include "cabledyn_core/statics/tension_line_statics.hpp"
@@ -177,8 +178,12 @@ class Model {
   const env::FluidField* dynamic_fluid() const noexcept;
   /// Restores the model time of a checkpoint (the committed state is set line by line).
   void set_time(double t) noexcept { time_ = t; }
-  /// Re-evaluates lines() and points() from the committed state.
-  void refresh() { refresh_results(); }
+  /// Re-evaluates lines() and points() from the committed state (after a restore: the host's
+  /// committed CONTROL commands are taken back from the lines' committed End-A lengths).
+  void refresh();
+  /// The CONTROL channels (model/line_control): a host sets their targets before advance().
+  LineControl& line_control() noexcept { return control_; }
+  const LineControl& line_control() const noexcept { return control_; }
   /// The junction scheme's committed state (model/model_checkpoint): each free point's motion
   /// (free points in POINTS order) and the memory a step reads, the refresh counters and each
   /// system line's cached condensed end stiffness with the dt it was formed at.
@@ -200,6 +205,8 @@ class Model {
   struct SystemState;
   dynamics::EndMotions end_motions(const LineRuntime& line, double t) const;
   dynamics::EndMotion point_motion(int point_index, double t) const;
+  // The commanded End-A element of a line at t (not controlled: a default ElementLength).
+  line::ElementLength control_element(const LineRuntime& line, double t) const;
   void refresh_results();
   // model/coupled_loads.cpp: the load on the points in `points` (indices) about `reference`.
   CoupledLoad coupled_load_of(const std::vector<int>& points, const Eigen::Vector3d& reference, bool with_rotation);
@@ -242,6 +249,7 @@ class Model {
   double time_{0.0};
   int last_iterations_{0};
   HostMotion host_motion_;
+  LineControl control_;
   bool commit_unconverged_{false};
   bool last_converged_{true};
   int last_max_iterations_{0};

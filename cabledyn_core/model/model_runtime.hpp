@@ -16,6 +16,7 @@ namespace cabledyn::model {
 struct Model::LineRuntime {
   LineSpec spec;
   int point_a{-1}, point_b{-1};  // indices into spec_.points
+  int index{-1};                 // into lines_ (the CONTROL channel lookup)
   std::unique_ptr<line::TensionLine> line;
   std::unique_ptr<dynamics::TensionLineStepper> stepper;
   dynamics::TensionLineState committed;

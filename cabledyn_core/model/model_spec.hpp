@@ -94,6 +94,22 @@ struct MotionSample {
   dynamics::EndMotion motion;
 };
 
+/// A CONTROL row: a channel commanding the End-A element of EI = 0 lines (model/line_control).
+struct ControlChannelSpec {
+  int channel{0};            ///< ChannelID, >= 1
+  std::vector<int> line_ids;
+  int deck_line{0};
+};
+
+/// A controlFile row: a channel's Delta L and its rate at a time (the standalone driver).
+struct ControlSample {
+  double time{0.0};          ///< s
+  int channel{0};
+  double delta_length{0.0};  ///< m
+  double delta_rate{0.0};    ///< m/s
+  int file_line{0};          ///< 0 when not from a file
+};
+
 struct ClockSpec {
   std::optional<double> dt;     ///< dtM, s
   std::optional<double> t_max;  ///< TMax, s
@@ -126,6 +142,11 @@ struct ModelSpec {
   std::shared_ptr<const object::RigidMotionSource> vessel;
   Eigen::Vector3d vessel_reference{Eigen::Vector3d::Zero()};  ///< vesselRef, m
   std::vector<BodySpec> bodies;
+  /// CONTROL: the channels and, standalone, their controlFile rows (empty: a host sets them,
+  /// Model::line_control()); control_file names the file in messages.
+  std::vector<ControlChannelSpec> controls;
+  std::vector<ControlSample> control_samples;
+  std::string control_file;
 };
 
 }  // namespace cabledyn::model

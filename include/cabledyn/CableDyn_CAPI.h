@@ -35,7 +35,7 @@ extern "C" {
 #define CABLEDYN_CAPI_VERSION_MINOR 1
 #define CABLEDYN_CAPI_VERSION_PATCH 0
 #define CABLEDYN_CAPI_ABI_VERSION 1
-#define CABLEDYN_CAPI_ABI_MINOR 2
+#define CABLEDYN_CAPI_ABI_MINOR 3
 
 /** Status codes written to *err_stat. */
 #define CD_C_OK 0              /**< success */
@@ -79,7 +79,8 @@ CABLEDYN_API void CableDyn_GetVersion(int *major, int *minor, int *patch, int *a
  */
 CABLEDYN_API void CableDyn_GetVersionString(char *version, int version_len);
 
-/** ABI minor revision (1: object queries; 2: checkpoint and restore). Minor revisions only
+/** ABI minor revision (1: object queries; 2: checkpoint and restore; 3: active line control).
+ *  Minor revisions only
  *  add functions. */
 CABLEDYN_API int CableDyn_GetAbiMinor(void);
 
@@ -248,6 +249,29 @@ CABLEDYN_API void CableDyn_Checkpoint(void *handle, unsigned char *buffer, int64
  */
 CABLEDYN_API void CableDyn_Restore(void *handle, const unsigned char *buffer, int64_t buffer_len,
                                    int *err_stat);
+
+/* ---- Active line control (ABI 1.3; check CableDyn_GetAbiMinor() >= 3). The deck's CONTROL
+ * rows assign channels (ChannelID >= 1) to EI = 0 lines; a channel commands Delta L and its rate
+ * for the End-A element of each of its lines, L0 = L0_base + Delta L (docs/capi.md "Active line
+ * control"). OpenFAST's ServoDyn CableDeltaL / CableDeltaLdot arrays map onto these. */
+
+/** Number of control channels: the highest ChannelID of the deck's CONTROL rows (0: none).
+ *  The command arrays of CableDyn_SetLineControl hold this many values, channel c at index
+ *  c - 1 (values of ids no CONTROL row assigns are checked and unused). */
+CABLEDYN_API void CableDyn_NControlChannels(void *handle, int *n_channels, int *err_stat);
+
+/**
+ * Sets the control commands at the end of the next CableDyn_Step (t + dt): delta_l (m, positive
+ * pays out: the element longer) and delta_l_dot (m/s), n_channels values each, caller-owned.
+ * Within the step the commands are blended linearly from the committed ones; a successful
+ * Step commits them, a failed one drops them. Without a new call a Step holds the last
+ * commands. Call before each CableDyn_Step, as OpenFAST re-sends its inputs.
+ * CD_C_BAD_INPUT (nothing changes) when n_channels differs from CableDyn_NControlChannels, an
+ * array is NULL, a value is not finite, or a Delta L makes an End-A element length
+ * non-positive (the last error names the line, the channel and the value).
+ */
+CABLEDYN_API void CableDyn_SetLineControl(void *handle, int n_channels, const double *delta_l,
+                                          const double *delta_l_dot, int *err_stat);
 
 #ifdef __cplusplus
 }

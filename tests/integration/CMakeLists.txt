@@ -117,6 +117,13 @@ cabledyn_driver_test(driver.oc3_example_runs_its_surge "${PROJECT_SOURCE_DIR}/ex
   STDOUT "Dynamic simulation: 1200 step\\(s\\)|Progress:  100.0%|Run summary:|converged run written to"
   FILE ${RUN_DIR}/oc3.out
   FILE_MATCH "dynamic; convergence quality|\n  1.2000000000000000E\\+002\t")
+# Active line control from a controlFile (docs/line_control.md): the run pays 5 m out, so the
+# fairlead tension at 20 s is below its static value (the figures: tests/verification).
+cabledyn_driver_test(driver.line_control_example_pays_out "${PROJECT_SOURCE_DIR}/examples/line_control" 0
+  ARGS paid_out_chain.dat ${RUN_DIR}/paid_out
+  STDOUT "Dynamic simulation: 200 step\\(s\\)|converged run written to"
+  FILE ${RUN_DIR}/paid_out.out
+  FILE_MATCH "FairTen1|\n  2.0000000000000000E\\+001\t")
 cabledyn_driver_test(driver.single_catenary_example_writes_line_files "${PROJECT_SOURCE_DIR}/examples/single_catenary" 0
   ARGS single_catenary.dat ${RUN_DIR}/single
   FILE ${RUN_DIR}/single.Line1.t.out

@@ -11,7 +11,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${example}")
 file(GLOB capi_test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
 add_executable(cabledyn_capi_tests ${capi_test_sources})
 target_link_libraries(cabledyn_capi_tests PRIVATE cabledyn cabledyn_core GTest::gtest GTest::gtest_main Threads::Threads)
-target_include_directories(cabledyn_capi_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(cabledyn_capi_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/tests")
 target_compile_definitions(cabledyn_capi_tests PRIVATE
   CABLEDYN_OC3_HOST_DECK="${CABLEDYN_OC3_HOST_DECK}"
   CABLEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

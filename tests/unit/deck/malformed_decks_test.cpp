@@ -272,7 +272,9 @@ std::vector<Case> cases() {
   c.push_back({"SeaStateStandalone", replace_line(19, "SEASTATE WaterKin"),
                "deck line 19: WaterKin WaveKinMod 2/SEASTATE is coupled-only", DeckUse::kStandalone});
   c.push_back({"ControlStandalone", with_section("CONTROL", "1 1"),
-               "deck line 20: this entry point does not support the CONTROL section", DeckUse::kStandalone});
+               "deck line 20: this entry point does not support the CONTROL section without OPTION controlFile (the "
+               "Delta L time series of its channels: <path> controlFile, docs/options.md)",
+               DeckUse::kStandalone});
   c.push_back({"TurbineWithoutTurbines", replace_line(10, "2 Turbine1 0.0 0.0 0.0"),
                "deck line 10: POINT 2 type Turbine1 needs turbine 1 in a TURBINES section (FAST.Farm Turbine<J> decks "
                "are consumed by the CompMooring=5 aggregate path otherwise)",

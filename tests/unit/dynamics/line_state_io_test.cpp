@@ -35,9 +35,9 @@ std::string error_of(const std::vector<std::uint8_t>& blob, LineStateShape shape
 TEST(LineStateIo, LayoutIsLittleEndianWithAVersionedHeader) {
   const std::vector<std::uint8_t> blob = serialize_line_state(sample_state(true));
   ASSERT_EQ(blob.size(), line_state_record_size({6, 4}));
-  EXPECT_EQ(blob.size(), 16u + 8u * (18u + 4u));
+  EXPECT_EQ(blob.size(), 16u + 8u * (18u + 4u + 3u));  // q v a, anchors, End-A element
   EXPECT_EQ(std::memcmp(blob.data(), "CDLS", 4), 0);
-  EXPECT_EQ(blob[4], 1);  // version 1, little-endian
+  EXPECT_EQ(blob[4], 2);  // version 2 (the End-A element of CONTROL), little-endian
   EXPECT_EQ(blob[5] | blob[6] | blob[7], 0);
   EXPECT_EQ(blob[8], 6);
   EXPECT_EQ(blob[12], 4);
@@ -60,6 +60,19 @@ TEST(LineStateIo, RoundTripIsBitExact) {
   }
 }
 
+TEST(LineStateIo, TheEndAElementLengthRoundTripsAndAnInvalidOneIsRefused) {
+  TensionLineState state = sample_state(false);
+  state.end_a_element = {true, 12.25, -0.125};
+  const std::vector<std::uint8_t> blob = serialize_line_state(state);
+  const TensionLineState back = deserialize_line_state(blob, {6, 0});
+  EXPECT_TRUE(back.end_a_element.controlled);
+  EXPECT_EQ(back.end_a_element.length, 12.25);
+  EXPECT_EQ(back.end_a_element.rate, -0.125);
+  state.end_a_element = {true, -1.0, 0.0};
+  EXPECT_EQ(error_of(serialize_line_state(state), {6, 0}),
+            "line state record: holds an invalid End-A element length (flag, length, rate) (value: 1, -1, 0)");
+}
+
 TEST(LineStateIo, ConcatenatedRecordsAreReadOneByOne) {
   std::vector<std::uint8_t> blob;
   write_line_state(sample_state(true), blob);
@@ -73,14 +86,14 @@ TEST(LineStateIo, ConcatenatedRecordsAreReadOneByOne) {
 TEST(LineStateIo, ForeignRecordsAreRefusedByName) {
   std::vector<std::uint8_t> blob = serialize_line_state(sample_state(true));
   EXPECT_EQ(error_of(blob, {9, 6}), "line state record: holds 6 DOFs and 4 anchor values, the line needs 9 and 6");
-  EXPECT_EQ(error_of({blob.begin(), blob.begin() + 40}, {6, 4}), "line state record: is truncated: 40 of 192 bytes");
+  EXPECT_EQ(error_of({blob.begin(), blob.begin() + 40}, {6, 4}), "line state record: is truncated: 40 of 216 bytes");
   EXPECT_EQ(error_of({blob.begin(), blob.begin() + 10}, {6, 4}), "line state record: is truncated: 10 bytes, no header");
   std::vector<std::uint8_t> longer = blob;
   longer.push_back(0);
   EXPECT_EQ(error_of(longer, {6, 4}), "line state record: is followed by 1 unread bytes");
   std::vector<std::uint8_t> version = blob;
-  version[4] = 2;
-  EXPECT_EQ(error_of(version, {6, 4}), "line state record: has format version 2, this build reads 1");
+  version[4] = 1;
+  EXPECT_EQ(error_of(version, {6, 4}), "line state record: has format version 1, this build reads 2");
   std::vector<std::uint8_t> magic = blob;
   magic[0] = 'X';
   EXPECT_EQ(error_of(magic, {6, 4}), "line state record: does not start with the magic \"CDLS\"");

@@ -6,6 +6,7 @@
 //   closed-form extensible catenary (math::solve_catenary) of the new length, within the
 //   discretisation error of the unchanged mesh, which is measured first: the static FE solve of
 //   that mesh at the new length against the same closed form.
+// - A fast pay-out converges at second order in dt (the command enters at the alpha level).
 // - The line's mass after the change is rho_A (L + dL) to round-off, in the element data and
 //   in the assembled consistent mass matrix.
 // - A top element reeled in at a constant rate lifts a clump weight hung from the line at that
@@ -120,6 +121,40 @@ TEST(LineControl, PayingOutEndsAtTheCatenaryTensionOfTheNewLength) {
   EXPECT_GT(std::abs(t_end - t_start) / t_start, 0.1);
   EXPECT_LT(settle, 1e-4);
   EXPECT_LT(error, mesh_error + 1e-4);
+}
+
+TEST(LineControl, AFastPayOutConvergesAtSecondOrderInTheTimeStep) {
+  // 2 m paid out in 4 s (a C2 quintic ramp): the height of the mid node at 6 s, mid-transient,
+  // for dt = 0.1, 0.05, 0.025 s against dt = 0.003125 s. The command enters at the step's alpha
+  // level, as the end motion does, so generalised-alpha keeps its second order. (The fairlead
+  // tension of this stiff chain carries unresolved axial vibration at these steps and shows no
+  // clean order, with the command or with the same ramp given as fairlead motion alike.)
+  const auto mid_height_at = [](double dt) {
+    model::ModelSpec spec = suspended_chain({{chain(), kLength, kSegments}});
+    spec.controls = {{1, {1}, 0}};
+    spec.newton.relative_tolerance = 1e-12;
+    const double ramp = 4.0, delta = 2.0, fine = 0.003125;
+    for (long k = 0; k <= std::lround(8.0 / fine); ++k) {
+      const double t = static_cast<double>(k) * fine, s = std::min(t / ramp, 1.0);
+      const double value = delta * s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
+      const double rate = delta * 30.0 * s * s * (1.0 - s) * (1.0 - s) / ramp;
+      spec.control_samples.push_back({t, 1, value, rate, static_cast<int>(k) + 1});
+    }
+    model::Model model(std::move(spec));
+    model.solve_statics();
+    model.start_dynamics();
+    for (long k = 0; k < std::lround(6.0 / dt); ++k) model.advance(dt);
+    return model.lines()[0].state->q[3 * (kSegments / 2) + 2];
+  };
+  const double reference = mid_height_at(0.003125);
+  const double e1 = std::abs(mid_height_at(0.1) - reference), e2 = std::abs(mid_height_at(0.05) - reference),
+               e3 = std::abs(mid_height_at(0.025) - reference);
+  const double p1 = std::log2(e1 / e2), p2 = std::log2(e2 / e3);
+  std::printf("fast pay-out, mid-node height at 6 s: %.10f m (dt 0.003125); errors %.3e %.3e %.3e m at dt 0.1 "
+              "0.05 0.025; observed order %.2f %.2f\n", reference, e1, e2, e3, p1, p2);
+  EXPECT_GT(e3, 0.0);
+  EXPECT_NEAR(p1, 2.0, 0.3);
+  EXPECT_NEAR(p2, 2.0, 0.3);
 }
 
 TEST(LineControl, LineMassAfterThePayOutIsRhoATimesTheNewLength) {

@@ -16,7 +16,8 @@ void CableDyn_NControlChannels(void* handle, int* n_channels, int* err_stat) {
   const char* const function = "CableDyn_NControlChannels";
   *err_stat = cabledyn::capi::entry(handle, function, Needs::kModel, [&](Handle& h) {
     if (n_channels == nullptr) throw cabledyn::InputError(function, "n_channels", "is NULL");
-    *n_channels = h.session->model->line_control().channel_count();
+    // Raw-array lines (CableDyn_InitLine / InitLines) have no deck and no channels.
+    *n_channels = h.session->model ? h.session->model->line_control().channel_count() : 0;
     return CD_C_OK;
   });
   if (*err_stat != CD_C_OK && n_channels != nullptr) *n_channels = 0;
@@ -26,6 +27,9 @@ void CableDyn_SetLineControl(void* handle, int n_channels, const double* delta_l
                              int* err_stat) {
   const char* const function = "CableDyn_SetLineControl";
   *err_stat = cabledyn::capi::entry(handle, function, Needs::kModel, [&](Handle& h) {
+    if (!h.session->model)
+      throw cabledyn::InputError(function, "handle",
+                                 "holds raw-array lines (CableDyn_InitLine / InitLines), which have no CONTROL channels");
     cabledyn::model::Model& model = *h.session->model;
     cabledyn::model::LineControl& control = model.line_control();
     cabledyn::capi::require_size(n_channels, control.channel_count(), function, "n_channels",

@@ -1,7 +1,7 @@
 # The Fortran 2008 module over the core C ABI (cabledyn_capi.f90), built when a Fortran
 # compiler is present, and installed as source (a .mod file is compiler-specific) beside the
 # C header; and the OpenFAST mooring adapter's logic below OpenFAST's types
-# (moordyn/cabledyn_md_*.f90, docs/openfast.md). moordyn/ is also the module folder a user puts
+# (moordyn/src/cabledyn_md_*.f90, docs/openfast.md). moordyn/ is also the module folder a user puts
 # in an OpenFAST tree: its CMakeLists.txt, registry and `module MoorDyn` belong to that build
 # and are never added here.
 include(CheckLanguage)
@@ -20,7 +20,7 @@ target_link_libraries(cabledyn_fortran PUBLIC cabledyn)
 target_compile_options(cabledyn_fortran PRIVATE -std=f2008 -Wall)
 
 add_library(cabledyn_md_core STATIC
-  moordyn/cabledyn_md_kinematics.f90 moordyn/cabledyn_md_deck.f90 moordyn/cabledyn_md_core.f90)
+  moordyn/src/cabledyn_md_kinematics.f90 moordyn/src/cabledyn_md_deck.f90 moordyn/src/cabledyn_md_core.f90)
 set_target_properties(cabledyn_md_core PROPERTIES
   Fortran_MODULE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/modules")
 target_link_libraries(cabledyn_md_core PUBLIC cabledyn_fortran)

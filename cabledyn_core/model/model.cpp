@@ -268,6 +268,8 @@ void Model::advance(double dt) {
   if (host_motion_.active()) host_motion_.commit();
   if (!control_.empty()) control_.commit();
   refresh_results();
+  // FAILURE rows are tested on the committed state (docs/line_failure.md).
+  if (!failures_.empty()) check_failures();
 }
 
 void Model::refresh() {
@@ -283,8 +285,6 @@ void Model::refresh() {
     }
   }
   refresh_results();
-  // FAILURE rows are tested on the committed state (docs/line_failure.md).
-  if (!failures_.empty()) check_failures();
 }
 
 void Model::refresh_results() {

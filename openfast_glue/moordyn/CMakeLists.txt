@@ -14,18 +14,19 @@ find_file(CABLEDYN_CAPI_F90 cabledyn_capi.f90 PATHS ${cabledyn_include} PATH_SUF
           NO_DEFAULT_PATH REQUIRED)
 
 # The types come from this folder's registry through OpenFAST's registry tool at every build;
-# the generated file is never committed.
-generate_f90_types(${CMAKE_CURRENT_LIST_DIR}/MoorDyn_Registry.txt ${CMAKE_CURRENT_BINARY_DIR}/MoorDyn_Types.f90)
+# the generated file is never committed. The registry sits in src/ as in every OpenFAST module:
+# FAST_Registry.txt's `usefrom MoorDyn_Registry.txt` is found through modules/<name>/src.
+generate_f90_types(${CMAKE_CURRENT_LIST_DIR}/src/MoorDyn_Registry.txt ${CMAKE_CURRENT_BINARY_DIR}/MoorDyn_Types.f90)
 
 # moordynlib is the name OpenFAST's library links. MoorDyn-F's driver and C-binding targets
 # (moordyn_driver for reg_tests, moordyn_c_bind_static for LabVIEW) are not provided.
 add_library(moordynlib STATIC
   ${CABLEDYN_CAPI_F90}
-  cabledyn_md_kinematics.f90
-  cabledyn_md_deck.f90
-  cabledyn_md_core.f90
+  src/cabledyn_md_kinematics.f90
+  src/cabledyn_md_deck.f90
+  src/cabledyn_md_core.f90
   ${CMAKE_CURRENT_BINARY_DIR}/MoorDyn_Types.f90
-  MoorDyn.f90)
+  src/MoorDyn.f90)
 target_link_libraries(moordynlib seastlib nwtclibs CableDyn::cabledyn)
 
 install(TARGETS moordynlib

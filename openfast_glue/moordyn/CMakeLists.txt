@@ -5,6 +5,12 @@ if(NOT COMMAND generate_f90_types)
   message(FATAL_ERROR "openfast_glue/moordyn is an OpenFAST module folder: use it in place of "
                       "modules/moordyn in an OpenFAST tree (docs/openfast.md)")
 endif()
+# MoorDyn_Types.f90 is generated from this folder's registry, so OpenFAST's registry tool
+# (built only with GENERATE_TYPES) is needed.
+if(NOT GENERATE_TYPES)
+  message(FATAL_ERROR "CableDyn's modules/moordyn generates its MoorDyn_Types.f90: configure "
+                      "OpenFAST with -DGENERATE_TYPES=ON (docs/openfast.md)")
+endif()
 
 # An installed CableDyn (CMAKE_PREFIX_PATH or CableDyn_DIR); its Fortran interface module is
 # installed as source beside the C header and compiled here with OpenFAST's compiler.

@@ -2,7 +2,6 @@
 // many, each one's token and OpenFAST unit label, and all their values at the committed state in
 // one call, so a host (OpenFAST's WriteOutput) writes them beside its own channels.
 #include <algorithm>
-#include <cstring>
 #include <string>
 
 #include "cabledyn_core/io/channels.hpp"
@@ -14,13 +13,6 @@ namespace {
 using cabledyn::InputError;
 using cabledyn::capi::Handle;
 using cabledyn::capi::Needs;
-
-void copy_text(const std::string& text, char* out, int out_len) noexcept {
-  if (out == nullptr || out_len <= 0) return;
-  const auto n = std::min<std::size_t>(text.size(), static_cast<std::size_t>(out_len - 1));
-  std::memcpy(out, text.data(), n);
-  out[n] = '\0';
-}
 
 }  // namespace
 
@@ -44,8 +36,8 @@ void CableDyn_GetOutputChannelInfo(void* handle, int index, char* name, int name
       throw InputError(function, "index",
                        "is out of range: the deck has " + std::to_string(channels.size()) + " channels (0-based)",
                        std::to_string(index));
-    copy_text(channels[static_cast<std::size_t>(index)].token, name, name_len);
-    copy_text(cabledyn::io::openfast_unit_label(channels[static_cast<std::size_t>(index)].unit), unit, unit_len);
+    cabledyn::capi::copy_text(channels[static_cast<std::size_t>(index)].token, name, name_len);
+    cabledyn::capi::copy_text(cabledyn::io::openfast_unit_label(channels[static_cast<std::size_t>(index)].unit), unit, unit_len);
     return CD_C_OK;
   });
 }

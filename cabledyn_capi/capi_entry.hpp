@@ -4,6 +4,8 @@
 // handle's last error on success (docs/capi.md "Diagnostics").
 #pragma once
 
+#include <algorithm>
+#include <cstring>
 #include <string>
 
 #include "cabledyn_core/base/errors.hpp"
@@ -42,6 +44,15 @@ int entry(void* raw, const char* function, Needs needs, Body&& body) noexcept {
   }
   if (status == CD_C_OK) handle->last_error.clear();
   return status;
+}
+
+/// Copies text into a caller's buffer of out_len bytes, NUL-terminated and truncated to
+/// out_len - 1; a NULL buffer or out_len < 1 is a no-op.
+inline void copy_text(const std::string& text, char* out, int out_len) noexcept {
+  if (out == nullptr || out_len <= 0) return;
+  const auto n = std::min<std::size_t>(text.size(), static_cast<std::size_t>(out_len - 1));
+  std::memcpy(out, text.data(), n);
+  out[n] = '\0';
 }
 
 /// Throws InputError unless an array needed for count values is given.

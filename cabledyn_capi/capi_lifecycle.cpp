@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cabledyn_core/base/version.hpp"
+#include "capi_entry.hpp"
 #include "capi_guard.hpp"
 
 namespace {
@@ -13,12 +14,7 @@ using cabledyn::capi::Handle;
 
 constexpr const char* kBadHandle = "CableDyn C API: bad handle";
 
-void copy_text(const std::string& text, char* out, int out_len) noexcept {
-  if (out == nullptr || out_len <= 0) return;
-  const auto n = std::min<std::size_t>(text.size(), static_cast<std::size_t>(out_len - 1));
-  std::memcpy(out, text.data(), n);
-  out[n] = '\0';
-}
+using cabledyn::capi::copy_text;
 
 }  // namespace
 

@@ -27,6 +27,31 @@ void check_motion(const Session& session, const double* q, const double* v, cons
   cabledyn::capi::require_finite_array(a, n, function, "a_coupled");
 }
 
+// The deck route's loads and Jacobians, line by line, summed into the coupled blocks (n x n
+// column-major; the buffers arrive zeroed).
+void deck_load_jacobians(const Session& session, double* loads_out, double* dload_dq, double* dload_dv,
+                         double* dload_da) {
+  cabledyn::model::Model& model = *session.model;
+  const long long n = session.coupled_dof_count();
+  for (int k = 0; k < static_cast<int>(model.lines().size()); ++k) {
+    const cabledyn::dynamics::EndLoads loads = cabledyn::model::mass_condensed_end_loads(
+        *model.lines()[k].line, model.committed_state(k), model.dynamic_fluid(), model.time());
+    const cabledyn::model::LineSpec& line = model.spec().lines[k];
+    const int block[2] = {session.block_of_point[model.point_index(line.end_a_point)],
+                          session.block_of_point[model.point_index(line.end_b_point)]};
+    for (int r = 0; r < 6; ++r) {
+      const int row = 3 * block[r / 3] + r % 3;
+      loads_out[row] += loads.force[r];
+      for (int c = 0; c < 6; ++c) {
+        const long long at = row + (3 * block[c / 3] + c % 3) * n;  // column-major
+        dload_dq[at] += loads.d_dq(r, c);
+        dload_dv[at] += loads.d_dv(r, c);
+        dload_da[at] += loads.d_da(r, c);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 extern "C" {
@@ -167,46 +192,22 @@ void CableDyn_CalcOutputDerivatives(void* handle, const double* q_coupled, const
       for (double* block : blocks) std::fill(block, block + nn, 0.0);
     };
     clear();
-    if (session.raw) {
-      try {
-        session.raw->update_states(q_coupled, v_coupled, a_coupled);  // the operating point becomes the state
+    // Per-line condensation holds each line's ends: exact only when no end is a free point.
+    if (session.model)
+      for (const auto& point : session.model->spec().points)
+        if (point.kind == cabledyn::model::PointKind::kFree)
+          throw InputError(function, "point " + std::to_string(point.id),
+                           "is a Free/Connect point: the analytic load Jacobians do not condense the junction "
+                           "scheme yet, so they are not offered for models with free points");
+    try {
+      // The operating point becomes the state (documented: not restored afterwards).
+      if (session.raw) {
+        session.raw->update_states(q_coupled, v_coupled, a_coupled);
         session.raw->loads(coupled_loads);
         session.raw->load_jacobians(dload_dq, dload_dv, dload_da);
-        for (long long k = 0; k < nn; ++k) added_mass[k] = -dload_da[k];
-        cabledyn::capi::require_finite_output(coupled_loads, n, function, "coupled_loads");
-        for (int k = 0; k < 4; ++k) cabledyn::capi::require_finite_output(blocks[k], nn, function, names[k]);
-      } catch (...) {
-        clear();
-        throw;
-      }
-      return CD_C_OK;
-    }
-    // Per-line condensation holds each line's ends: exact only when no end is a free point.
-    for (const auto& point : session.model->spec().points)
-      if (point.kind == cabledyn::model::PointKind::kFree)
-        throw InputError(function, "point " + std::to_string(point.id),
-                         "is a Free/Connect point: the analytic load Jacobians do not condense the junction "
-                         "scheme yet, so they are not offered for models with free points");
-    try {
-      // The operating point becomes the model state (documented: not restored afterwards).
-      cabledyn::capi::apply_coupled_motion(session, q_coupled, v_coupled, a_coupled);
-      cabledyn::model::Model& model = *session.model;
-      for (int k = 0; k < static_cast<int>(model.lines().size()); ++k) {
-        const cabledyn::dynamics::EndLoads loads = cabledyn::model::mass_condensed_end_loads(
-            *model.lines()[k].line, model.committed_state(k), model.dynamic_fluid(), model.time());
-        const cabledyn::model::LineSpec& line = model.spec().lines[k];
-        const int block[2] = {session.block_of_point[model.point_index(line.end_a_point)],
-                              session.block_of_point[model.point_index(line.end_b_point)]};
-        for (int r = 0; r < 6; ++r) {
-          const int row = 3 * block[r / 3] + r % 3;
-          coupled_loads[row] += loads.force[r];
-          for (int c = 0; c < 6; ++c) {
-            const long long at = row + static_cast<long long>(3 * block[c / 3] + c % 3) * n;  // column-major
-            dload_dq[at] += loads.d_dq(r, c);
-            dload_dv[at] += loads.d_dv(r, c);
-            dload_da[at] += loads.d_da(r, c);
-          }
-        }
+      } else {
+        cabledyn::capi::apply_coupled_motion(session, q_coupled, v_coupled, a_coupled);
+        deck_load_jacobians(session, coupled_loads, dload_dq, dload_dv, dload_da);
       }
       for (long long k = 0; k < nn; ++k) added_mass[k] = -dload_da[k];
       cabledyn::capi::require_finite_output(coupled_loads, n, function, "coupled_loads");

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <string>
 
 #include <Eigen/SparseCore>
@@ -57,6 +58,8 @@ struct RawTrussSystem::Line {
   std::vector<int> system_dof;        // coupled index of each prescribed DOF
   Sparse mass;                        // consistent, 3 n x 3 n
   Sparse mass_ff;
+  // Its factorisation, formed once: the mass does not change (UpdateStates, Jacobians).
+  std::unique_ptr<Eigen::SparseLU<Sparse>> mass_ff_lu;
   double force_floor{0.0};            // absolute floor of the residual scale, N
 
   // Internal force f_int(q) (tension positive pulls the nodes together) and, if asked, the
@@ -155,6 +158,10 @@ RawTrussSystem::RawTrussSystem(std::vector<RawLineSpec> specs, std::vector<int> 
     for (int d = 0; d < n; ++d)
       if (!is_prescribed[d]) line.free.push_back(d);
     line.mass_ff = sub_matrix(line.mass, line.free, line.free);
+    if (!line.free.empty()) {
+      line.mass_ff_lu = std::make_unique<Eigen::SparseLU<Sparse>>(line.mass_ff);
+      if (line.mass_ff_lu->info() != Eigen::Success) throw ConvergenceError(name, "free mass", "is singular");
+    }
     if (coupled_map.empty()) {
       for (std::size_t j = 0; j < line.prescribed.size(); ++j) line.system_dof.push_back(next++);
     } else {
@@ -192,9 +199,7 @@ void RawTrussSystem::solve_free_accelerations(const Line& line, LineState& state
   Eigen::VectorXd a_prescribed = state.a;
   for (const int d : line.free) a_prescribed[d] = 0.0;
   const Eigen::VectorXd rhs = -gather(force + line.mass * a_prescribed, line.free);
-  Eigen::SparseLU<Sparse> lu(line.mass_ff);
-  if (lu.info() != Eigen::Success) throw ConvergenceError(line.name, "initial accelerations", "the free mass is singular");
-  const Eigen::VectorXd a_free = lu.solve(rhs);
+  const Eigen::VectorXd a_free = line.mass_ff_lu->solve(rhs);
   if (!a_free.allFinite()) throw ConvergenceError(line.name, "initial accelerations", "are not finite");
   for (std::size_t i = 0; i < line.free.size(); ++i) state.a[line.free[i]] = a_free[static_cast<int>(i)];
 }
@@ -307,18 +312,24 @@ bool RawTrussSystem::interval(const Line& line, const LineState& start, LineStat
   return interval(line, middle, end, 0.5 * dt, depth + 1, report);
 }
 
+// The prescribed DOFs of one line at the coupled motion (q, v, a).
+void RawTrussSystem::set_prescribed(const Line& line, const double* q, const double* v, const double* a,
+                                    LineState& state) {
+  for (std::size_t j = 0; j < line.prescribed.size(); ++j) {
+    const int d = line.prescribed[j], c = line.system_dof[j];
+    state.q[d] = q[c];
+    state.v[d] = v[c];
+    state.a[d] = a[c];
+  }
+}
+
 RawStepReport RawTrussSystem::step(double dt, const double* q, const double* v, const double* a) {
   if (!(std::isfinite(dt) && dt > 0.0)) throw InputError("raw lines", "dt", "must be finite and > 0", format_value(dt));
   RawStepReport report;
   std::vector<LineState> next = states_;
   for (std::size_t k = 0; k < lines_.size(); ++k) {
     const Line& line = lines_[k];
-    for (std::size_t j = 0; j < line.prescribed.size(); ++j) {
-      const int d = line.prescribed[j], c = line.system_dof[j];
-      next[k].q[d] = q[c];
-      next[k].v[d] = v[c];
-      next[k].a[d] = a[c];
-    }
+    set_prescribed(line, q, v, a, next[k]);
     LineState end = next[k];
     if (interval(line, states_[k], end, dt, 0, report)) {
       next[k] = end;
@@ -339,12 +350,7 @@ void RawTrussSystem::update_states(const double* q, const double* v, const doubl
   std::vector<LineState> next = states_;
   for (std::size_t k = 0; k < lines_.size(); ++k) {
     const Line& line = lines_[k];
-    for (std::size_t j = 0; j < line.prescribed.size(); ++j) {
-      const int d = line.prescribed[j], c = line.system_dof[j];
-      next[k].q[d] = q[c];
-      next[k].v[d] = v[c];
-      next[k].a[d] = a[c];
-    }
+    set_prescribed(line, q, v, a, next[k]);
     solve_free_accelerations(line, next[k]);
   }
   states_ = std::move(next);
@@ -395,8 +401,7 @@ void RawTrussSystem::load_jacobians(double* dload_dq, double* dload_dv, double* 
     Eigen::MatrixXd kc = Eigen::MatrixXd(sub_matrix(k_full, line.prescribed, line.prescribed));
     Eigen::MatrixXd mc = Eigen::MatrixXd(sub_matrix(line.mass, line.prescribed, line.prescribed));
     if (!line.free.empty()) {
-      Eigen::SparseLU<Sparse> lu(line.mass_ff);
-      if (lu.info() != Eigen::Success) throw ConvergenceError(line.name, "free mass", "cannot be factorised");
+      const Eigen::SparseLU<Sparse>& lu = *line.mass_ff_lu;
       const Eigen::MatrixXd m_fc = Eigen::MatrixXd(sub_matrix(line.mass, line.free, line.prescribed));
       const Eigen::MatrixXd k_fc = Eigen::MatrixXd(sub_matrix(k_full, line.free, line.prescribed));
       const Eigen::MatrixXd m_cf = m_fc.transpose();  // the mass is symmetric

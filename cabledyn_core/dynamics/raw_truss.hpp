@@ -104,6 +104,7 @@ class RawTrussSystem {
   bool interval(const Line& line, const LineState& start, LineState& end, double dt, int depth,
                 RawStepReport& report) const;
   void solve_free_accelerations(const Line& line, LineState& state) const;
+  static void set_prescribed(const Line& line, const double* q, const double* v, const double* a, LineState& state);
 
   std::uint64_t fingerprint() const;
 

@@ -10,6 +10,7 @@ add_library(cabledyn SHARED
   capi_channels.cpp
   capi_checkpoint.cpp
   capi_control.cpp
+  capi_node_fluid.cpp
   # The MoorDyn v2 face (include/cabledyn/moordyn/).
   moordyn_system.cpp
   moordyn_lifecycle.cpp

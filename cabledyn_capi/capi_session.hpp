@@ -35,6 +35,9 @@ struct Session {
   /// and their density (0: point hydrodynamics off).
   env::HostFluidField point_fluid;
   double fluid_density{0.0};
+  /// Host-sampled fluid at the line nodes (ABI 1.4, capi_node_fluid.cpp), read by every
+  /// line's dynamics; null until CableDyn_EnableNodeFluidFields.
+  std::shared_ptr<env::HostFluidField> node_fluid;
   /// The deck's OUTPUTS channels, deck order (CableDyn_CalcOutputChannels).
   std::vector<io::ChannelSpec> channels;
 

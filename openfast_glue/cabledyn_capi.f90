@@ -20,7 +20,7 @@ module cabledyn_capi
                                        CD_C_LINE_CURVATURE = 5, CD_C_LINE_BEND_MOMENT = 6, &
                                        CD_C_LINE_DECLINATION = 7, CD_C_LINE_AZIMUTH = 8, &
                                        CD_C_LINE_SEGMENT_TENSION = 9
-  integer(c_int), parameter, public :: CABLEDYN_CAPI_ABI_VERSION = 1, CABLEDYN_CAPI_ABI_MINOR = 2
+  integer(c_int), parameter, public :: CABLEDYN_CAPI_ABI_VERSION = 1, CABLEDYN_CAPI_ABI_MINOR = 4
 
   public :: CableDyn_GetVersion, CableDyn_GetVersionString, CableDyn_GetAbiMinor
   public :: CableDyn_Create, CableDyn_Close, CableDyn_IsInitialized, CableDyn_GetLastError
@@ -33,6 +33,8 @@ module cabledyn_capi
   public :: CableDyn_CheckpointSize, CableDyn_Checkpoint, CableDyn_Restore
   public :: CableDyn_NOutputChannels, CableDyn_GetOutputChannelInfo, CableDyn_CalcOutputChannels
   public :: CableDyn_NControlChannels, CableDyn_SetLineControl
+  public :: CableDyn_EnableNodeFluidFields, CableDyn_NFluidNodes, CableDyn_GetFluidNodeCoordinates
+  public :: CableDyn_UpdateNodeFluidFields
   public :: cabledyn_last_error, cabledyn_check, cabledyn_init_deck
 
   interface
@@ -267,6 +269,34 @@ module cabledyn_capi
       type(c_ptr), value :: handle
       integer(c_int), value :: n_channels
       real(c_double), intent(in) :: delta_l(*), delta_l_dot(*)
+      integer(c_int), intent(out) :: err_stat
+    end subroutine
+    ! Host-sampled fluid at the line nodes (ABI 1.4): SeaState kinematics, held over a step.
+    subroutine CableDyn_EnableNodeFluidFields(handle, n_nodes, err_stat) &
+        bind(C, name="CableDyn_EnableNodeFluidFields")
+      import :: c_ptr, c_int
+      type(c_ptr), value :: handle
+      integer(c_int), intent(out) :: n_nodes, err_stat
+    end subroutine
+    integer(c_int) function CableDyn_NFluidNodes(handle, err_stat) bind(C, name="CableDyn_NFluidNodes")
+      import :: c_ptr, c_int
+      type(c_ptr), value :: handle
+      integer(c_int), intent(out) :: err_stat
+    end function
+    subroutine CableDyn_GetFluidNodeCoordinates(handle, r, n_nodes, err_stat) &
+        bind(C, name="CableDyn_GetFluidNodeCoordinates")
+      import :: c_ptr, c_int, c_double
+      type(c_ptr), value :: handle
+      real(c_double), intent(out) :: r(*)
+      integer(c_int), value :: n_nodes
+      integer(c_int), intent(out) :: err_stat
+    end subroutine
+    subroutine CableDyn_UpdateNodeFluidFields(handle, fluid_velocity, fluid_acceleration, waterline_z, &
+        n_nodes, err_stat) bind(C, name="CableDyn_UpdateNodeFluidFields")
+      import :: c_ptr, c_int, c_double
+      type(c_ptr), value :: handle
+      real(c_double), intent(in) :: fluid_velocity(*), fluid_acceleration(*), waterline_z(*)
+      integer(c_int), value :: n_nodes
       integer(c_int), intent(out) :: err_stat
     end subroutine
   end interface

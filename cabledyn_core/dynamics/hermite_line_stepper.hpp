@@ -91,6 +91,13 @@ class HermiteLineStepper {
   void initialize(HermiteLineState& state, const EndMotions& ends, double t,
                   const line::EndDirections* directions = nullptr);
 
+  /// Replaces the fluid (a host-sampled field switched on before the first step; not null:
+  /// pass still water). Call initialize() again before stepping.
+  void set_fluid(const env::FluidField* fluid) noexcept {
+    fluid_ = fluid;
+    load_options_.fluid = fluid;
+  }
+
   /// One attempt at t -> t + dt with the ends at their t + dt motion. Writes the last iterate
   /// into next. No allocation.
   StepOutcome step(const HermiteLineState& committed, double t, double dt,

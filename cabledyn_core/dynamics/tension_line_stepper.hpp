@@ -122,6 +122,10 @@ class TensionLineStepper {
   /// if the mass matrix cannot be factorised, InputError if the anchors have the wrong size.
   void initialize(TensionLineState& state, const EndMotions& ends, double t);
 
+  /// Replaces the fluid the dynamics read (a host-sampled field switched on before the first
+  /// step); null is still water. Call initialize() again before stepping.
+  void set_fluid(const env::FluidField* fluid) noexcept { fluid_ = fluid; }
+
   /// One attempt at the step t -> t + dt with the ends at their t + dt motion. Writes the
   /// result into next (always: the last iterate when it did not converge), its friction
   /// anchors return-mapped at that state. No allocation.

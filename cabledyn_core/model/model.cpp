@@ -323,6 +323,17 @@ void Model::refresh_results() {
 // ---- Access for host coupling and checkpoints (model.hpp) ----
 dynamics::TensionLineState& Model::committed_state(int k) { return lines_.at(k)->committed; }
 dynamics::TensionLineStepper& Model::stepper(int k) { return *lines_.at(k)->stepper; }
+void Model::use_dynamic_fluid(std::shared_ptr<const env::FluidField> fluid) {
+  if (!fluid) throw InputError(spec_.name, "dynamic fluid", "is null");
+  if (time_ != 0.0)
+    throw InputError(spec_.name, "dynamic fluid", "can only be replaced before the first step (t = 0)",
+                     format_value(time_));
+  spec_.sea = std::move(fluid);
+  for (auto& runtime : lines_) runtime->stepper->set_fluid(spec_.sea.get());
+  for (auto& runtime : hermite_)
+    if (runtime->stepper) runtime->stepper->set_fluid(spec_.sea.get());
+}
+
 const env::FluidField* Model::dynamic_fluid() const noexcept {
   return spec_.sea ? spec_.sea.get() : (spec_.current ? &*spec_.current : nullptr);
 }

@@ -198,6 +198,11 @@ class Model {
   dynamics::TensionLineState& committed_state(int k);
   dynamics::TensionLineStepper& stepper(int k);
   const env::FluidField* dynamic_fluid() const noexcept;
+  /// Makes `fluid` (a host-sampled field, env/host_fluid.hpp) the fluid every line's dynamics
+  /// read, in place of the deck's sea and current; the statics are not re-solved. Only at
+  /// t = 0 (before the first advance()); call start_dynamics() after it. Throws InputError
+  /// naming the model otherwise, or for a null field.
+  void use_dynamic_fluid(std::shared_ptr<const env::FluidField> fluid);
   /// Restores the model time of a checkpoint (the committed state is set line by line).
   void set_time(double t) noexcept { time_ = t; }
   /// Re-evaluates lines() and points() from the committed state (after a restore: the host's

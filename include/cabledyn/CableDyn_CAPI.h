@@ -35,7 +35,7 @@ extern "C" {
 #define CABLEDYN_CAPI_VERSION_MINOR 1
 #define CABLEDYN_CAPI_VERSION_PATCH 0
 #define CABLEDYN_CAPI_ABI_VERSION 1
-#define CABLEDYN_CAPI_ABI_MINOR 3
+#define CABLEDYN_CAPI_ABI_MINOR 4
 
 /** Status codes written to *err_stat. */
 #define CD_C_OK 0              /**< success */
@@ -288,6 +288,42 @@ CABLEDYN_API void CableDyn_NControlChannels(void *handle, int *n_channels, int *
  */
 CABLEDYN_API void CableDyn_SetLineControl(void *handle, int n_channels, const double *delta_l,
                                           const double *delta_l_dot, int *err_stat);
+
+/* ---- Host-sampled fluid at the line nodes (ABI 1.4; check CableDyn_GetAbiMinor() >= 4).
+ * In a coupled run the host (OpenFAST SeaState, a CFD code) may supply the fluid velocity,
+ * acceleration and local free-surface height at the line nodes; the model publishes the
+ * node positions it needs sampled, and the lines read the samples, held, over each step
+ * (MoorDyn's external wave kinematics). Nodes are numbered line by line in ascending deck id
+ * (the object-query order), End A first, 0-based; a point shared by two line ends appears
+ * once per line. A line reads at each of its load points the sample of the nearest published
+ * node. Raw-array handles have no fluid: every call is CD_C_BAD_INPUT. */
+
+/**
+ * Makes the host's node samples the fluid of every line's dynamics (still water until the
+ * first CableDyn_UpdateNodeFluidFields) and writes the node count to *n_nodes. Call after
+ * CableDyn_InitDeck, before the first CableDyn_Step; a second call only writes the count.
+ * The statics are not re-solved. CD_C_BAD_INPUT when the deck has its own current or WaterKin
+ * kinematics (the fluid would be counted twice) or the model has stepped.
+ */
+CABLEDYN_API void CableDyn_EnableNodeFluidFields(void *handle, int *n_nodes, int *err_stat);
+/** Number of sampling nodes (0 until CableDyn_EnableNodeFluidFields). */
+CABLEDYN_API int CableDyn_NFluidNodes(void *handle, int *err_stat);
+/** Where to sample: r[3 i + c], the committed position of node i (m, global); n_nodes must
+ *  equal CableDyn_NFluidNodes. Call after each Step to sample for the next one. */
+CABLEDYN_API void CableDyn_GetFluidNodeCoordinates(void *handle, double *r, int n_nodes,
+                                                   int *err_stat);
+/**
+ * The samples at the published nodes, held over the following Steps until replaced: fluid
+ * velocity (m/s, current plus waves) and local acceleration (m/s2), 3 per node, and the
+ * height of the free surface above node i, waterline_z[i] (m, global z; a node or load point
+ * above it is dry). Atomic: a NULL array, a wrong n_nodes or a non-finite value is
+ * CD_C_BAD_INPUT and the held samples stay. Before the first Step the samples are part of
+ * the initial condition (the initial accelerations are re-solved in them).
+ */
+CABLEDYN_API void CableDyn_UpdateNodeFluidFields(void *handle, const double *fluid_velocity,
+                                                 const double *fluid_acceleration,
+                                                 const double *waterline_z, int n_nodes,
+                                                 int *err_stat);
 
 #ifdef __cplusplus
 }

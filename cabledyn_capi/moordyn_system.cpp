@@ -49,9 +49,11 @@ const model::Model& System::model() const {
 
 std::unique_ptr<model::Model> build_model(System& system) {
   model::ModelSpec spec = system.spec;
-  if (system.external) spec.sea = system.external;  // the lines' dynamics read the host's samples
   if (system.no_ic) spec.points_at_deck_position = true;
-  return std::make_unique<model::Model>(std::move(spec), &system.messages);
+  auto model = std::make_unique<model::Model>(std::move(spec), &system.messages);
+  // The lines' dynamics read the host's samples, which are then committed state (in the record).
+  if (system.external) model->use_dynamic_fluid(system.external);
+  return model;
 }
 
 std::unique_ptr<System> create_system(const std::string& path) {

@@ -334,6 +334,11 @@ void Model::use_dynamic_fluid(std::shared_ptr<const env::FluidField> fluid) {
     if (runtime->stepper) runtime->stepper->set_fluid(spec_.sea.get());
 }
 
+void Model::use_dynamic_fluid(std::shared_ptr<env::HostFluidField> fluid) {
+  use_dynamic_fluid(std::shared_ptr<const env::FluidField>(fluid));
+  host_fluid_ = std::move(fluid);
+}
+
 const env::FluidField* Model::dynamic_fluid() const noexcept {
   return spec_.sea ? spec_.sea.get() : (spec_.current ? &*spec_.current : nullptr);
 }

@@ -18,6 +18,7 @@
 #include "cabledyn_core/base/message_sink.hpp"
 #include "cabledyn_core/dynamics/hermite_line_stepper.hpp"
 #include "cabledyn_core/dynamics/tension_line_stepper.hpp"
+#include "cabledyn_core/env/host_fluid.hpp"
 #include "cabledyn_core/line/tension_line.hpp"
 #include "cabledyn_core/model/host_motion.hpp"
 #include "cabledyn_core/model/line_control.hpp"
@@ -203,6 +204,12 @@ class Model {
   /// t = 0 (before the first advance()); call start_dynamics() after it. Throws InputError
   /// naming the model otherwise, or for a null field.
   void use_dynamic_fluid(std::shared_ptr<const env::FluidField> fluid);
+  /// The same for a host-sampled field, which the model then also keeps as its host field:
+  /// its held samples are committed state (the checkpoint carries them).
+  void use_dynamic_fluid(std::shared_ptr<env::HostFluidField> fluid);
+  /// The host-sampled field the lines read, or null.
+  const env::HostFluidField* host_fluid() const noexcept { return host_fluid_.get(); }
+  env::HostFluidField* host_fluid() noexcept { return host_fluid_.get(); }
   /// Restores the model time of a checkpoint (the committed state is set line by line).
   void set_time(double t) noexcept { time_ = t; }
   /// Re-evaluates lines() and points() from the committed state (after a restore: the host's
@@ -275,6 +282,7 @@ class Model {
   void fire_failure(std::size_t row, bool by_tension, double time, const std::vector<double>* replay_tensions);
 
   ModelSpec spec_;
+  std::shared_ptr<env::HostFluidField> host_fluid_;  // spec_.sea when a host samples the fluid
   MessageSink* messages_;
   PrescribedMotion motion_;
   std::vector<std::unique_ptr<LineRuntime>> lines_;

@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <string>
 
 #include "cabledyn_core/base/errors.hpp"
@@ -179,11 +180,69 @@ std::vector<Model::FailureRecord> read_failures(const Model& model, std::span<co
   }
   return records;
 }
+
+// The host-fluid part: the sampling-point count (0: the lines read no host field), then per
+// point its published position and held sample, then the time the samples were held for.
+constexpr int kValuesPerSample = 11;  // position 3, velocity 3, acceleration 3, surface, pressure
+std::size_t host_fluid_size(const Model& model) {
+  const env::HostFluidField* field = model.host_fluid();
+  return 4 + (field ? field->point_count() * kValuesPerSample * 8 + 8 : 0);
+}
+
+void write_host_fluid(const Model& model, std::vector<std::uint8_t>& out) {
+  const env::HostFluidField* field = model.host_fluid();
+  put_u32(field ? static_cast<std::uint32_t>(field->point_count()) : 0u, out);
+  if (!field) return;
+  for (std::size_t i = 0; i < field->point_count(); ++i) {
+    const env::FluidSample& sample = field->sample_at(i);
+    for (const Eigen::Vector3d* v : {&field->points()[i], &sample.velocity, &sample.acceleration})
+      for (int c = 0; c < 3; ++c) put_f64((*v)[c], out);
+    put_f64(sample.surface_z, out);
+    put_f64(sample.dynamic_pressure, out);
+  }
+  put_f64(field->held_time(), out);
+}
+
+// Reads the host-fluid part at offset (advanced past it) into a copy of the model's field;
+// validated, the model untouched. Null when the model reads no host field.
+std::unique_ptr<env::HostFluidField> read_host_fluid(const Model& model, std::span<const std::uint8_t> record,
+                                                     std::size_t body, std::size_t& offset) {
+  if (body - offset < 4) throw InputError(kObject, "size", "ends before the host fluid record");
+  const std::uint32_t count = get_u32(record.data() + offset);
+  offset += 4;
+  const env::HostFluidField* field = model.host_fluid();
+  const std::size_t expected = field ? field->point_count() : 0;
+  if (count != expected)
+    throw InputError(kObject, "host fluid sampling points",
+                     mismatch(expected, count) + (field ? "" : " (enable the host's node fluid fields before restoring)"));
+  if (!field) return nullptr;
+  if (body - offset < count * kValuesPerSample * 8 + 8) throw InputError(kObject, "size", "ends inside the host fluid record");
+  auto copy = std::make_unique<env::HostFluidField>(*field);
+  for (std::size_t i = 0; i < count; ++i) {
+    double values[kValuesPerSample];
+    for (double& value : values) {
+      value = get_f64(record.data() + offset);
+      offset += 8;
+    }
+    env::FluidSample sample;
+    sample.velocity = Eigen::Vector3d(values + 3);
+    sample.acceleration = Eigen::Vector3d(values + 6);
+    sample.surface_z = values[9];
+    sample.dynamic_pressure = values[10];
+    copy->publish_point(i, Eigen::Vector3d(values));  // throws naming the point if not finite
+    copy->set_sample(i, sample);
+  }
+  const double held = get_f64(record.data() + offset);
+  offset += 8;
+  require_finite(held, kObject, "host fluid sample time");
+  copy->hold(held);
+  return copy;
+}
 }  // namespace
 
 std::size_t checkpoint_size(const Model& model) {
   std::size_t size = kHeaderSize + model.points().size() * kValuesPerPoint * 8 + kChecksumSize +
-                     failure_size(model) + junction_size(model.junction_memory());
+                     failure_size(model) + host_fluid_size(model) + junction_size(model.junction_memory());
   for (const LineResult& line : model.lines())
     size += dynamics::line_state_record_size(dynamics::line_state_shape(*line.line));
   return size;
@@ -206,6 +265,7 @@ std::vector<std::uint8_t> save_state(const Model& model) {
   }
   for (const LineResult& line : model.lines()) dynamics::write_line_state(*line.state, out);
   write_failures(model, out);
+  write_host_fluid(model, out);
   const Model::JunctionMemory memory = model.junction_memory();
   put_u32(static_cast<std::uint32_t>(memory.free_points.size()), out);
   put_u32(static_cast<std::uint32_t>(memory.end_stiffness.size()), out);
@@ -299,9 +359,11 @@ void restore_state(Model& model, std::span<const std::uint8_t> record) {
     throw InputError(kObject, "point count", mismatch(model.points().size(), points));
   if (lines != model.lines().size())
     throw InputError(kObject, "line count", mismatch(model.lines().size(), lines));
-  // With FAILURE rows the junction part's size follows the record's fired rows (checked below).
+  // With FAILURE rows the junction part's size follows the record's fired rows, and the
+  // host-fluid part names its own mismatch: the whole size is checked after them (below); the
+  // parts between are read with bounds.
   const bool failures = !model.spec().failures.empty();
-  if (!failures && record.size() != expected_size)
+  if (record.size() < kHeaderSize + points * kValuesPerPoint * 8 + kChecksumSize)
     throw InputError(kObject, "size", mismatch(expected_size, record.size()));
 
   // Parse everything into temporaries first: the model changes only when all of it is valid.
@@ -316,16 +378,27 @@ void restore_state(Model& model, std::span<const std::uint8_t> record) {
     offset += dynamics::read_line_state(record.subspan(offset, body - offset), shape, states[k]);
   }
   const std::vector<Model::FailureRecord> failure_records = read_failures(model, record, body, offset);
+  const std::unique_ptr<env::HostFluidField> host_fluid = read_host_fluid(model, record, body, offset);
+  if (!failures && record.size() != expected_size)
+    throw InputError(kObject, "size", mismatch(expected_size, record.size()));
   // The fired rows set which line ends sit on which points, and so the junction part's layout:
   // they are replayed now and undone if the rest of the record does not fit.
   const std::vector<Model::FailureRecord> previous_failures = model.failure_records();
   const Model::JunctionMemory previous_memory = model.junction_memory();
   if (failures) model.set_failure_records(failure_records);
+  // The host field goes in before the state is refreshed (the refresh reads it); the lines
+  // hold it by address, so it is assigned in place and assigned back on failure.
+  std::unique_ptr<env::HostFluidField> previous_fluid;
+  if (host_fluid) {
+    previous_fluid = std::make_unique<env::HostFluidField>(*model.host_fluid());
+    *model.host_fluid() = *host_fluid;
+  }
   try {
     if (failures && record.size() != checkpoint_size(model))
       throw InputError(kObject, "size", mismatch(checkpoint_size(model), record.size()));
     read_junction_and_apply(model, record, body, offset, get_f64(record.data() + 24), motions, states);
   } catch (...) {
+    if (previous_fluid) *model.host_fluid() = *previous_fluid;
     if (failures) {
       model.set_failure_records(previous_failures);
       model.set_junction_memory(previous_memory);

@@ -4,12 +4,12 @@
 // every value a step reads that is not fixed at construction (shared/DESIGN.md "State, commit,
 // checkpoint"): the model time, the committed motion of every point, each line's
 // TensionLineState (dynamics/line_state_io, friction anchors included) and the junction
-// scheme's state of the Free/Connect points (Model::JunctionMemory), and which FAILURE rows
-// fired (their reserve points are free points).
+// scheme's state of the Free/Connect points (Model::JunctionMemory), which FAILURE rows
+// fired (their reserve points are free points), and the held samples of a host-sampled fluid.
 //
-// Record layout (format version 2), every field little-endian whatever the host:
+// Record layout (format version 3), every field little-endian whatever the host:
 //   bytes 0-3     magic "CDCK"
-//   bytes 4-7     format version, uint32 (2)
+//   bytes 4-7     format version, uint32 (3; 2 had no host-fluid part)
 //   bytes 8-15    total record size in bytes, uint64 (checksum included)
 //   bytes 16-23   model fingerprint, uint64 (model_fingerprint)
 //   bytes 24-31   model time, binary64 (s)
@@ -22,6 +22,11 @@
 //                 FailTen), the time it fired, binary64, and per listed line the end tension it
 //                 detached at, binary64 (NaN: not detached by this row). Restoring replays the
 //                 fired rows, which sets the junction part's layout below
+//   then          host-fluid sampling points H, uint32 (0: the lines read no host field,
+//                 Model::host_fluid); per point 11 binary64: its published position, held
+//                 velocity, acceleration, surface z and dynamic pressure; then (H > 0) the time
+//                 the samples were held for, binary64. Restoring needs the same H (a record
+//                 with host samples restores into a handle whose node fields are enabled)
 //   then          number of free points F, uint32; number of system lines S, uint32
 //   then          F x 9 binary64: each free point's committed position, velocity, acceleration
 //   then          steps since the last end-stiffness refresh, int32; the last junction
@@ -40,7 +45,7 @@
 
 namespace cabledyn::model {
 
-inline constexpr std::uint32_t kCheckpointFormatVersion = 2;
+inline constexpr std::uint32_t kCheckpointFormatVersion = 3;
 
 /// FNV-1a 64 of bytes, continuing from hash (the offset basis by default).
 std::uint64_t fnv1a64(std::span<const std::uint8_t> bytes,

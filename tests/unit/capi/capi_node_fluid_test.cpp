@@ -9,12 +9,15 @@
 //    run as dt -> 0; the observed order is measured (held samples are a first-order hold:
 //    4.2e-4, 1.9e-4, 6.8e-5 of the tension swing at dt 0.2, 0.1, 0.05 s, sampled at the
 //    scheme's force level).
+//  - The held samples are committed state: a checkpoint restored into a fresh handle continues
+//    bit-identically on them.
 //  - Refusals: a deck current beside host fields, enabling after a step, wrong sizes, NULL
 //    and non-finite samples (the held samples stay), raw-array handles.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <memory>
 #include <string>
@@ -205,6 +208,44 @@ TEST(CapiNodeFluid, AHostSampledWaveConvergesToTheCoresOwnWaveRun) {
   EXPECT_LT(e2, e1);
   EXPECT_GT(order, 0.8);
   EXPECT_LT(e3, 1e-3);
+}
+
+TEST(CapiNodeFluid, TheHeldSamplesAreInTheCheckpoint) {
+  const std::string host_path = write_deck("host.dat", "");
+  auto reference = core_model(write_deck("waves.dat", "airy 3.0 8.0 0.0 waves\n"));
+  const env::FluidField& wave = *reference->dynamic_fluid();
+  HandleGuard a;
+  init_deck(a, host_path);
+  int status = -1, n = 0;
+  CableDyn_EnableNodeFluidFields(a.get(), &n, &status);
+  double t = 0.0;
+  for (int k = 0; k < 10; ++k, t += 0.1) {
+    host_samples(a, wave, t + 0.05);
+    step(a, 0.1);
+  }
+  host_samples(a, wave, t + 0.05);  // held over the steps after the checkpoint
+  int64_t size = 0;
+  CableDyn_CheckpointSize(a.get(), &size, &status);
+  ASSERT_EQ(status, CD_C_OK) << a.last_error();
+  std::vector<unsigned char> record(static_cast<std::size_t>(size));
+  CableDyn_Checkpoint(a.get(), record.data(), size, &status);
+  ASSERT_EQ(status, CD_C_OK) << a.last_error();
+  for (int k = 0; k < 3; ++k) step(a, 0.1);  // no new samples: the held ones
+
+  HandleGuard b;  // a fresh handle, its node fields enabled, still water held
+  init_deck(b, host_path);
+  CableDyn_EnableNodeFluidFields(b.get(), &n, &status);
+  CableDyn_Restore(b.get(), record.data(), size, &status);
+  ASSERT_EQ(status, CD_C_OK) << b.last_error();
+  for (int k = 0; k < 3; ++k) step(b, 0.1);
+  const std::vector<double> ra = abi_positions(a), rb = abi_positions(b);
+  EXPECT_EQ(0, std::memcmp(ra.data(), rb.data(), ra.size() * sizeof(double)));
+
+  HandleGuard c;  // node fields not enabled: the record does not fit
+  init_deck(c, host_path);
+  CableDyn_Restore(c.get(), record.data(), size, &status);
+  EXPECT_EQ(status, CD_C_BAD_INPUT);
+  EXPECT_NE(c.last_error().find("host fluid sampling points"), std::string::npos) << c.last_error();
 }
 
 TEST(CapiNodeFluid, RefusalsNameTheArgumentAndKeepTheHeldSamples) {

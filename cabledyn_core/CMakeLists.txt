@@ -18,6 +18,16 @@ target_include_directories(cabledyn_core PUBLIC
   "$<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>")
 target_link_libraries(cabledyn_core PUBLIC Eigen3::Eigen PRIVATE LAPACK::LAPACK ${CABLEDYN_KINSOL_TARGETS})
 target_compile_features(cabledyn_core PUBLIC cxx_std_20)
+# glibc's vector math library (libmvec, part of libc6-dev) for the wave field's inner loops
+# (env/vector_math.cpp: four cos/sin/exp at a time where the CPU has AVX2).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  include(CheckLibraryExists)
+  check_library_exists(mvec _ZGVdN4v_cos "" CABLEDYN_HAVE_LIBMVEC)
+  if(CABLEDYN_HAVE_LIBMVEC)
+    target_compile_definitions(cabledyn_core PRIVATE CABLEDYN_HAVE_LIBMVEC)
+    target_link_libraries(cabledyn_core PRIVATE mvec)
+  endif()
+endif()
 # The core is linked into libcabledyn.so; hidden by default so only the C ABI is exported.
 set_target_properties(cabledyn_core PROPERTIES
   CXX_VISIBILITY_PRESET hidden

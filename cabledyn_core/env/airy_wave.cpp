@@ -8,6 +8,7 @@
 
 #include "cabledyn_core/base/errors.hpp"
 #include "cabledyn_core/env/dispersion.hpp"
+#include "cabledyn_core/env/vector_math.hpp"
 
 namespace cabledyn::env {
 namespace {
@@ -72,22 +73,32 @@ LinearWaveField LinearWaveField::regular(double height, double period, double he
 }
 
 double LinearWaveField::elevation(double x, double y, double t) const {
+  std::array<double, kPhaseChunk> cos_theta, sin_theta;
   double eta = mean_level_;
-  for (const Term& term : terms_)
-    eta += term.amplitude * std::cos(term.kx * x + term.ky * y - term.omega * t + term.phase);
+  for (std::size_t first = 0; first < terms_.size(); first += kPhaseChunk)
+    eta = phases(first, std::min(kPhaseChunk, terms_.size() - first), x, y, t, eta, cos_theta.data(),
+                 sin_theta.data());
   return eta;
 }
 
 void LinearWaveField::accumulate(std::size_t first, std::size_t count, double z_mapped,
                                  const double* cos_theta, const double* sin_theta,
                                  KinematicSums& sums) const {
+  // The depth exponentials of a block of components at once (env/vector_math.hpp).
+  constexpr std::size_t kBlock = 64;
+  std::array<double, kBlock> decay;
   for (std::size_t j = 0; j < count; ++j) {
+    if (j % kBlock == 0) {
+      const std::size_t n = std::min(kBlock, count - j);
+      for (std::size_t i = 0; i < n; ++i) decay[i] = -terms_[first + j + i].k * (z_mapped + depth_);
+      exp_all(decay.data(), decay.data(), n);
+    }
     const Term& term = terms_[first + j];
     double rising = 0.0, falling = 0.0;
     if (term.one_exponential) {
       // With s = z' + h >= 0 and E = e^{-k s}: e^{k z'} = e^{-kh} / E, e^{-k(z'+2h)} = e^{-kh} E,
       // one exponential instead of two; at the bed E = 1, both are e^{-kh} and u_z = 0 exactly.
-      const double e = std::exp(-term.k * (z_mapped + depth_));
+      const double e = decay[j % kBlock];
       rising = term.exp_minus_kh / e;
       falling = term.exp_minus_kh * e;
     } else {
@@ -112,13 +123,18 @@ void LinearWaveField::accumulate(std::size_t first, std::size_t count, double z_
 
 double LinearWaveField::phases(std::size_t first, std::size_t count, double x, double y, double t,
                                double eta, double* cos_theta, double* sin_theta) const {
-  for (std::size_t j = 0; j < count; ++j) {
-    const Term& term = terms_[first + j];
-    const double theta = term.kx * x + term.ky * y - term.omega * t + term.phase;
-    cos_theta[j] = std::cos(theta);
-    sin_theta[j] = std::sin(theta);
-    eta += term.amplitude * cos_theta[j];
+  // The phases of a block of components, then their cos and sin at once (env/vector_math.hpp).
+  constexpr std::size_t kBlock = 64;
+  std::array<double, kBlock> theta;
+  for (std::size_t j = 0; j < count; j += kBlock) {
+    const std::size_t n = std::min(kBlock, count - j);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Term& term = terms_[first + j + i];
+      theta[i] = term.kx * x + term.ky * y - term.omega * t + term.phase;
+    }
+    cos_sin(theta.data(), cos_theta + j, sin_theta + j, n);
   }
+  for (std::size_t j = 0; j < count; ++j) eta += terms_[first + j].amplitude * cos_theta[j];
   return eta;
 }
 

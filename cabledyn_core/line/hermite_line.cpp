@@ -39,6 +39,17 @@ void validate_section(const std::string& line_name, int index, const HermiteSect
     throw InputError(object, "NumSegs", "must be at least 1", std::to_string(section.segments));
   validate_line_type(object, section.type);
   require_positive(section.bending_stiffness, object, "EI");
+  if (section.element_lengths.empty()) return;
+  if (static_cast<int>(section.element_lengths.size()) != section.segments)
+    throw InputError(object, "element lengths", "must number NumSegs",
+                     std::to_string(section.element_lengths.size()));
+  double sum = 0.0;
+  for (double length : section.element_lengths) {
+    require_positive(length, object, "element length");
+    sum += length;
+  }
+  if (std::abs(sum - section.length) > 1e-9 * section.length)
+    throw InputError(object, "element lengths", "must sum to the section length", format_value(sum));
 }
 
 void validate_order(const std::string& line_name, const char* option, int order) {
@@ -50,7 +61,7 @@ void validate_order(const std::string& line_name, const char* option, int order)
 
 HermiteLine::HermiteLine(std::string name, const std::vector<HermiteSection>& sections,
                          const env::Environment& environment, HermiteQuadrature quadrature)
-    : name_(std::move(name)), environment_(environment) {
+    : name_(std::move(name)), environment_(environment), sections_(sections), quadrature_(quadrature) {
   env::validate(environment_);
   if (sections.empty()) throw InputError(name_, "sections", "the line has no section");
   validate_order(name_, "axial_quadrature_order", quadrature.axial);
@@ -60,15 +71,11 @@ HermiteLine::HermiteLine(std::string name, const std::vector<HermiteSection>& se
     const HermiteSection& section = sections[s];
     validate_section(name_, static_cast<int>(s), section);
     const TensionLineType& type = section.type;
-    const double element_length = section.length / section.segments;
     const double area = 0.25 * std::numbers::pi * type.diameter * type.diameter;
     HermiteElementData data;
-    data.params.unstretched_length = element_length;
     data.params.axial_stiffness = type.axial_stiffness;
     data.params.bending_stiffness = section.bending_stiffness;
     data.params.mass_per_length = type.mass_per_length;
-    data.params.axial_damping = resolve_axial_damping(type.axial_damping, element_length,
-                                                      type.axial_stiffness, type.mass_per_length);
     data.params.axial_quadrature_order = quadrature.axial;
     data.params.bending_quadrature_order = quadrature.bending;
     data.submerged_weight =
@@ -78,6 +85,12 @@ HermiteLine::HermiteLine(std::string name, const std::vector<HermiteSection>& se
     data.hydro = {type.diameter, type.cd_normal, type.cd_tangential, type.ca_normal, type.ca_tangential};
     data.section = static_cast<int>(s);
     for (int k = 0; k < section.segments; ++k) {
+      const double element_length =
+          section.element_lengths.empty() ? section.length / section.segments : section.element_lengths[k];
+      data.params.unstretched_length = element_length;
+      // A negative BA is a damping ratio: its coefficient depends on the element's length.
+      data.params.axial_damping = resolve_axial_damping(type.axial_damping, element_length,
+                                                        type.axial_stiffness, type.mass_per_length);
       elements_.push_back(data);
       total_length_ += element_length;
       node_arc_length_.push_back(total_length_);

@@ -30,12 +30,16 @@
 namespace cabledyn::line {
 
 /// A section of a bending cable: a line type with its bending stiffness, meshed into equal
-/// elements.
+/// elements, or into the given element lengths (a refined, graded or split mesh made by the
+/// static solve: statics/hermite_mesh).
 struct HermiteSection {
   TensionLineType type;
   double bending_stiffness{0.0};  ///< EI, N m^2 (> 0 selects the Hermite path)
   double length{0.0};             ///< unstretched, m
   int segments{1};                ///< NumSegs
+  /// Unstretched element lengths End A to End B (m); empty: `segments` equal elements.
+  /// Otherwise there are `segments` of them, each > 0, summing to `length` (to 1e-9 relative).
+  std::vector<double> element_lengths;
 };
 
 struct HermiteQuadrature {
@@ -88,6 +92,9 @@ class HermiteLine {
   int dof_count() const noexcept { return 6 * node_count(); }
   const std::vector<HermiteElementData>& elements() const noexcept { return elements_; }
   const env::Environment& environment() const noexcept { return environment_; }
+  /// The sections and quadrature the mesh was built from (a refined mesh is built from them).
+  const std::vector<HermiteSection>& sections() const noexcept { return sections_; }
+  HermiteQuadrature quadrature() const noexcept { return quadrature_; }
   double unstretched_length() const noexcept { return total_length_; }
   /// Unstretched arc length of each node from End A.
   const std::vector<double>& node_arc_length() const noexcept { return node_arc_length_; }
@@ -174,6 +181,8 @@ class HermiteLine {
  private:
   std::string name_;
   env::Environment environment_;
+  std::vector<HermiteSection> sections_;
+  HermiteQuadrature quadrature_;
   std::vector<HermiteElementData> elements_;
   std::vector<double> node_arc_length_;
   std::vector<double> contact_k_;

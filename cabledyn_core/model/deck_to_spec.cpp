@@ -163,8 +163,6 @@ void refuse_unbuilt_bending(const deck::Deck& deck, std::vector<deck::Diagnostic
   if (o.adaptive_mesh.value)
     out.push_back(unsupported(o.adaptive_mesh.line, "OPTION adaptive_mesh True (finite-EI mesh refinement)",
                               kLaterBending));
-  if (o.cable_statics.value == deck::CableStatics::kSequenced)
-    out.push_back(unsupported(o.cable_statics.line, "OPTION cable_statics sequenced (mesh sequencing)", kLaterBending));
 }
 
 dynamics::TensileSafety tensile_safety(deck::TensileSafety mode) {
@@ -399,6 +397,7 @@ ModelSpec deck_to_spec(const deck::Deck& deck, std::vector<MotionSample> motion)
   spec.hermite.tensile_strain_tolerance = o.tensile_strain_tolerance.value;
   spec.hermite.max_strain = o.max_strain.value;
   spec.hermite.modified_newton = o.modified_newton.value;
+  spec.hermite.sequenced_statics = o.cable_statics.value == deck::CableStatics::kSequenced;
   // A current from a WaterKin file reaches the statics too; the Hermite statics in a current
   // is not built (the option rows are refused by unsupported_features).
   if (spec.current && !spec.hermite_lines.empty())

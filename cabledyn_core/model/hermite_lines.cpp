@@ -113,9 +113,13 @@ void Model::build_hermite_lines() {
                                                         spec_.hermite.quadrature);
     // The connections with their directions at t = 0 in global axes (a turning end passes its
     // directions at every step).
-    dynamics::HermiteStepperSettings line_settings = settings;
-    line_settings.connections = global_connections(cable.connections, hermite_end_directions(*runtime, 0.0));
-    runtime->stepper = std::make_unique<dynamics::HermiteLineStepper>(*runtime->line, scheme, line_settings, fluid);
+    runtime->scheme = scheme;
+    runtime->stepper_settings = settings;
+    runtime->stepper_settings.connections =
+        global_connections(cable.connections, hermite_end_directions(*runtime, 0.0));
+    runtime->fluid = fluid;
+    runtime->stepper = std::make_unique<dynamics::HermiteLineStepper>(*runtime->line, runtime->scheme,
+                                                                      runtime->stepper_settings, runtime->fluid);
     zero_state(runtime->committed, runtime->line->dof_count());
     zero_state(runtime->trial, runtime->line->dof_count());
     HermiteLineResult result;
@@ -130,6 +134,11 @@ void Model::build_hermite_lines() {
 void Model::solve_hermite_statics() {
   statics::HermiteCableStaticsSettings settings;
   settings.dynamic_tolerance = spec_.newton.relative_tolerance;
+  settings.route = spec_.hermite.sequenced_statics ? statics::HermiteStaticsRoute::kSequenced
+                                                   : statics::HermiteStaticsRoute::kContinuation;
+  // tensile_safety True: the statics split a compressed state before rejecting it (step 4).
+  settings.reject_compression = spec_.hermite.tensile_safety == dynamics::TensileSafety::kError;
+  settings.tensile_strain_tolerance = spec_.hermite.tensile_strain_tolerance;
   for (std::size_t k = 0; k < hermite_.size(); ++k) {
     HermiteRuntime& runtime = *hermite_[k];
     const std::string name = cable_name(runtime.spec.id);
@@ -138,8 +147,18 @@ void Model::solve_hermite_statics() {
       throw InputError(name, "End A", "fairlead (NodeA) must not be below End B anchor (NodeB)",
                        format_value(a.position.z()));
     settings.connections = global_connections(runtime.spec.connections, hermite_end_directions(runtime, 0.0));
-    const statics::HermiteCableStatics result =
+    statics::HermiteCableStatics result =
         statics::solve_hermite_cable_statics(*runtime.line, a.position, b.position, settings, messages_);
+    // A refined (graded, split, ...) mesh is the line's mesh from now on: its stepper, states
+    // and results are rebuilt on it, so outputs number its nodes (docs/outputs.md).
+    if (result.mesh) {
+      runtime.line = std::move(result.mesh);
+      runtime.stepper = std::make_unique<dynamics::HermiteLineStepper>(*runtime.line, runtime.scheme,
+                                                                       runtime.stepper_settings, runtime.fluid);
+      zero_state(runtime.committed, runtime.line->dof_count());
+      zero_state(runtime.trial, runtime.line->dof_count());
+      hermite_results_[k].line = runtime.line.get();
+    }
     // A line too short for its span hangs as a bar stretched far beyond any cable's strain:
     // refused by name rather than handed to the dynamics (maxStrain, 0 disables).
     if (spec_.hermite.max_strain > 0.0) {

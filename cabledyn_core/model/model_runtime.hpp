@@ -31,8 +31,12 @@ struct Model::LineRuntime {
 struct Model::HermiteRuntime {
   HermiteLineSpec spec;
   int point_a{-1}, point_b{-1};  // indices into spec_.points
-  std::unique_ptr<line::HermiteLine> line;
+  std::unique_ptr<line::HermiteLine> line;  // the deck mesh, or the static solve's refined one
   std::unique_ptr<dynamics::HermiteLineStepper> stepper;
+  // What the stepper is built from, so it is rebuilt on the statics' mesh.
+  dynamics::GeneralisedAlpha scheme;
+  dynamics::HermiteStepperSettings stepper_settings;
+  const env::FluidField* fluid{nullptr};
   dynamics::HermiteLineState committed;
   dynamics::HermiteLineState trial;
   Eigen::Matrix<double, 6, 1> end_force{Eigen::Matrix<double, 6, 1>::Zero()};  // of committed

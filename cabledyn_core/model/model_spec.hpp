@@ -82,6 +82,7 @@ struct HermiteSettings {
   dynamics::TensileSafety tensile_safety{dynamics::TensileSafety::kOff};
   double tensile_strain_tolerance{2e-6};
   bool modified_newton{false};         ///< modified_newton
+  bool sequenced_statics{false};       ///< cable_statics sequenced (mesh sequencing first)
   /// maxStrain: a static state with an element-mean strain above it (a line too short for its
   /// span) is refused by name; 0 disables.
   double max_strain{0.5};

@@ -1,289 +1,369 @@
+// The routes of the Hermite statics (spec "Static equilibrium / Hermite path"): the
+// continuation route on the deck mesh, its repetition on a refined or graded mesh (step 3),
+// the fallback list (continuation in buoyancy, mesh sequencing), and the splitting of a
+// compressed state before it is rejected (step 4). One attempt on one mesh is
+// statics/hermite_static_route; the meshes are statics/hermite_mesh.
 #include "cabledyn_core/statics/hermite_cable_statics.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <optional>
 
 #include "cabledyn_core/base/errors.hpp"
-#include "cabledyn_core/math/band_cholesky.hpp"
-#include "cabledyn_core/math/band_matrix.hpp"
-#include "cabledyn_core/math/catenary.hpp"
-#include "cabledyn_core/math/root_finding.hpp"
-#include "cabledyn_core/statics/hermite_minimiser.hpp"
+#include "cabledyn_core/statics/hermite_mesh.hpp"
+#include "cabledyn_core/statics/hermite_static_route.hpp"
 
 namespace cabledyn::statics {
 namespace {
 
 using Eigen::Vector3d;
+using detail::RouteAttempt;
+using detail::RouteFailure;
+using detail::RouteStart;
 
-// A stage moving any node further than this fraction of the line is retried at a smaller step.
-constexpr double kLargestStageJump = 0.05;
-// Residual floors accepted after the polish (spec step 3): off and on the seabed.
-constexpr double kFloorSuspended = 1e-6;
-constexpr double kFloorGrounded = 1e-5;
-// The audit's fold limit L0 kappa (spec step 4).
-constexpr double kFoldLimit = 0.7;
+// The continuation's iteration budget on a refined mesh: this divided by its element count
+// (spec step 1: a solve that converges there does so within it).
+constexpr double kIterationBudget = 2e6;
+// A coarse level of the mesh sequencing keeps its elements within one bending length.
+constexpr double kCoarsestElement = 1.0;
+constexpr int kMaxSequenceLevels = 12;
+// Buoyancy continuation: the first step of the net-buoyancy fraction and the smallest one.
+constexpr double kBuoyancyStep = 0.25;
+constexpr double kSmallestBuoyancyStep = 1.0 / 64.0;
+// The graded mesh's first element, as a fraction of the boundary layer sqrt(EI/T).
+constexpr double kGradedFirstElement = 0.5;
+// Step 4: the compression band's fraction of the peak tension, and the splitting passes.
+constexpr double kPeakTensionFraction = 1e-3;
+constexpr int kSplitPasses = 2;
 
-bool end_b_on_seabed(const line::HermiteLine& line, const Vector3d& r_b) {
+std::string elements_text(const line::HermiteLine& line) {
+  return std::to_string(line.element_count()) + " elements";
+}
+
+bool net_buoyant(const line::HermiteLine& line) {
+  for (const auto& element : line.elements())
+    if (element.submerged_weight < 0.0) return true;
+  return false;
+}
+
+// The sections with the net buoyancy of every buoyant section scaled by fraction (its mass
+// per length moved toward the displaced mass): the family of the continuation in buoyancy.
+std::vector<line::HermiteSection> buoyancy_scaled(const line::HermiteLine& line, double fraction) {
+  std::vector<line::HermiteSection> sections = line.sections();
   const env::Environment& environment = line.environment();
-  if (!environment.has_seabed()) return false;
-  const double floor = environment.floor_at(r_b.x(), r_b.y()).z;
-  return r_b.z() <= floor + 1e-6 * std::max(1.0, std::abs(floor));
-}
-
-double largest_node_move(const line::HermiteLine& line, const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  double move = 0.0;
-  for (int i = 0; i < line.node_count(); ++i)
-    move = std::max(move, (a.segment<3>(6 * i) - b.segment<3>(6 * i)).norm());
-  return move;
-}
-
-int count_grounded(const line::HermiteLine& line, const Eigen::VectorXd& q) {
-  const env::Environment& environment = line.environment();
-  if (!environment.has_seabed()) return 0;
-  int grounded = 0;
-  for (int i = 0; i < line.node_count(); ++i) {
-    const Vector3d x = q.segment<3>(6 * i);
-    if (x.z() < environment.floor_at(x.x(), x.y()).z) ++grounded;
+  for (line::HermiteSection& section : sections) {
+    const double area = 0.25 * std::numbers::pi * section.type.diameter * section.type.diameter;
+    const double displaced = environment.water_density * area;
+    if (section.type.mass_per_length < displaced)
+      section.type.mass_per_length = displaced + fraction * (section.type.mass_per_length - displaced);
   }
-  return grounded;
+  return sections;
 }
 
-// Nodes further apart along the line than twice their combined diameter must not touch.
-void require_no_self_contact(const line::HermiteLine& line, const Eigen::VectorXd& q) {
-  const auto& arc = line.node_arc_length();
-  const auto& elements = line.elements();
-  auto diameter = [&](int node) {
-    return elements[std::min(node, line.element_count() - 1)].diameter;
-  };
-  for (int i = 0; i < line.node_count(); ++i)
-    for (int j = i + 1; j < line.node_count(); ++j) {
-      const double reach = 0.5 * (diameter(i) + diameter(j));
-      if (arc[j] - arc[i] <= 4.0 * reach) continue;
-      const double gap = (q.segment<3>(6 * i) - q.segment<3>(6 * j)).norm();
-      if (gap < reach)
-        throw AdmissibilityError(line.name(), "static equilibrium",
-                                 "is in self-contact: nodes " + std::to_string(i) + " and " +
-                                     std::to_string(j) + " are closer than their diameters",
-                                 format_value(gap));
+// The route solver of one line: it keeps the trail of what was tried for the final message.
+class RouteSolver {
+ public:
+  RouteSolver(const line::HermiteLine& line, const Vector3d& r_a, const Vector3d& r_b,
+              const HermiteCableStaticsSettings& settings)
+      : line_(line), r_a_(r_a), r_b_(r_b), settings_(settings) {}
+
+  /// The continuation route on the deck mesh, then on a graded or refined mesh (step 3).
+  std::optional<HermiteCableStatics> continuation_routes() {
+    if (settings_.skip_continuation_route_for_test) {
+      trail_.push_back("continuation: skipped (test hook)");
+      return std::nullopt;
     }
-}
-
-bool tangent_positive_definite(const line::HermiteLine& line, const Eigen::VectorXd& q,
-                               const line::HermiteDofMap& map, const line::HermiteStaticOptions& options) {
-  const int n = std::max(map.free_count(), 1);
-  const int kd = std::max(line.bandwidth(map.index()), 1);
-  math::BandMatrix tangent(n, kd, kd);
-  Eigen::VectorXd residual(line.dof_count());
-  line.evaluate_static(q, options, residual, &tangent, map);
-  math::BandCholesky cholesky(n, kd);
-  return cholesky.factorize(tangent).positive_definite;
-}
-
-// Re-solves of the seed with the sections split at the still waterline.
-constexpr int kSeedWaterlinePasses = 8;
-
-// The sections as catenary segments split where the profile (End B at height z_b) crosses
-// z = 0: the submerged weight below, the dry weight w + rho g A above.
-std::vector<math::CatenarySegment> split_at_waterline(const line::HermiteLine& line,
-                                                      const math::CatenaryProfile& profile, double z_b) {
-  const auto& elements = line.elements();
-  const auto& arc = line.node_arc_length();
-  auto height = [&](double s) { return z_b + profile.at(std::clamp(s, 0.0, profile.length())).z; };
-  std::vector<math::CatenarySegment> out;
-  auto add_piece = [&](double from, double to, const line::HermiteElementData& element) {
-    if (!(to > from)) return;
-    const bool dry = height(0.5 * (from + to)) > 0.0;
-    const double w = element.submerged_weight + (dry ? element.buoyancy_per_length : 0.0);
-    out.push_back({to - from, element.params.axial_stiffness, w});
-  };
-  int e = 0;
-  while (e < line.element_count()) {
-    int last = e;  // the section's last element
-    while (last + 1 < line.element_count() && elements[last + 1].section == elements[e].section) ++last;
-    double start = arc[e];
-    for (int k = e; k <= last; ++k) {
-      const double z0 = height(arc[k]), z1 = height(arc[k + 1]);
-      if ((z0 > 0.0) == (z1 > 0.0)) continue;
-      const math::RootResult root = math::find_bracketed_root(
-          [&](double s) { return math::ValueAndSlope{height(s), NAN}; }, arc[k], arc[k + 1], NAN);
-      add_piece(start, root.x, elements[e]);
-      start = root.x;
-    }
-    add_piece(start, arc[last + 1], elements[e]);
-    e = last + 1;
+    RouteAttempt main = attempt(line_, "continuation on the deck mesh", {});
+    if (main.solution) return finish(std::move(main), nullptr, "continuation on the deck mesh");
+    const RouteFailure failure = main.failure;
+    // A restrained end whose boundary layer is shorter than its element (a polish that does
+    // not converge): the mesh graded toward that end.
+    if (failure == RouteFailure::kPolish || failure == RouteFailure::kContinuation)
+      for (int end = 0; end < 2; ++end) {
+        const double layer = boundary_layer(line_, end);
+        const int element = end == 0 ? 0 : line_.element_count() - 1;
+        if (!(layer < line_.elements()[element].params.unstretched_length)) continue;
+        auto graded = line_on(line_, graded_sections(line_.sections(), end, kGradedFirstElement * layer));
+        const std::string route = std::string("continuation on a mesh graded toward End ") + (end == 0 ? "A" : "B");
+        RouteAttempt next = attempt(*graded, route, {});
+        if (next.solution) return finish(std::move(next), std::move(graded), route);
+      }
+    // A deck mesh too coarse for the bending length: refined by powers of two until the
+    // elements are at most half of it, then coarser powers down to twice the deck mesh when
+    // the continuation runs out of its budget.
+    const bool coarse_symptom = failure == RouteFailure::kContinuation || failure == RouteFailure::kPolish ||
+                                failure == RouteFailure::kFold || failure == RouteFailure::kBudget;
+    const int factor = refinement_factor(line_);
+    if (coarse_symptom && factor > 1)
+      for (int f = factor; f >= 2; f /= 2) {
+        auto refined = line_on(line_, refined_sections(line_.sections(), f));
+        RouteStart start;
+        start.iteration_budget = static_cast<long>(kIterationBudget / refined->element_count());
+        const std::string route = "continuation on the deck mesh refined " + std::to_string(f) + " times";
+        RouteAttempt next = attempt(*refined, route, start);
+        if (next.solution) return finish(std::move(next), std::move(refined), route);
+        if (next.failure != RouteFailure::kBudget) break;
+      }
+    return std::nullopt;
   }
-  return out;
-}
 
-bool same_pieces(const std::vector<math::CatenarySegment>& a, const std::vector<math::CatenarySegment>& b,
-                 double tolerance) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t k = 0; k < a.size(); ++k)
-    if (std::abs(a[k].length - b[k].length) > tolerance || a[k].submerged_weight != b[k].submerged_weight)
-      return false;
-  return true;
-}
+  /// The fallback list: the continuation in buoyancy for a net-buoyant line, then the mesh
+  /// sequencing.
+  std::optional<HermiteCableStatics> fallbacks() {
+    if (net_buoyant(line_)) {
+      RouteAttempt buoyant = buoyancy_continuation(line_);
+      if (buoyant.solution) return finish(std::move(buoyant), nullptr, "continuation in buoyancy");
+    }
+    return sequenced();
+  }
+
+  /// Mesh sequencing: the equilibrium selected on a coarse mesh that keeps the section
+  /// interfaces, prolonged through the Hermite interpolant and polished on each finer level
+  /// and finally on the deck mesh.
+  std::optional<HermiteCableStatics> sequenced() {
+    std::vector<std::vector<line::HermiteSection>> levels{line_.sections()};
+    while (static_cast<int>(levels.size()) < kMaxSequenceLevels) {
+      std::vector<line::HermiteSection> coarser = coarsened_sections(levels.back());
+      if (total_segments(coarser) == total_segments(levels.back())) break;
+      const auto candidate = line_on(line_, coarser);
+      if (!within_bending_length(*candidate)) break;
+      levels.push_back(std::move(coarser));
+    }
+    std::unique_ptr<line::HermiteLine> level = line_on(line_, levels.back());
+    const int coarse_elements = level->element_count();
+    const std::string coarse = "mesh sequencing, coarse level";
+    RouteAttempt current = attempt(*level, coarse, {});
+    if (!current.solution && net_buoyant(*level)) current = buoyancy_continuation(*level);
+    if (!current.solution) return std::nullopt;
+    int total_iterations = current.iterations, total_stages = current.solution->stages;
+    for (int k = static_cast<int>(levels.size()) - 2; k >= 0; --k) {
+      std::unique_ptr<line::HermiteLine> finer = line_on(line_, levels[k]);
+      const Eigen::VectorXd start_state = prolong_state(*level, current.solution->q, *finer);
+      RouteStart start;
+      start.state = &start_state;
+      current = attempt(*finer, "mesh sequencing, polish on " + elements_text(*finer), start);
+      if (!current.solution) return std::nullopt;
+      total_iterations += current.iterations;
+      total_stages += current.solution->stages;
+      level = std::move(finer);
+    }
+    current.solution->iterations = total_iterations;
+    current.solution->stages = total_stages;
+    current.solution->seed = "catenary, mesh-sequenced from " + std::to_string(coarse_elements) + " elements";
+    return finish(std::move(current), nullptr, "mesh sequencing (" + std::to_string(levels.size()) + " levels)");
+  }
+
+  /// Step 4 with tensile_safety True: the elements of a compressed three-element window (and
+  /// their neighbours) split and the state polished again, at most two passes; then the
+  /// compression is named. The element budget is relative to the mesh the splitting starts on.
+  HermiteCableStatics split_compression(HermiteCableStatics solved) {
+    const int budget = settings_.split_element_budget_factor * solved.line_or(line_).element_count();
+    int previous_worst = -1;
+    for (int pass = 0;; ++pass) {
+      const line::HermiteLine& mesh = solved.line_or(line_);
+      const std::vector<double>& force = solved.element_mean_axial_force;
+      const std::vector<double> means = detail::three_element_means(mesh, force);
+      const double peak = std::max(0.0, *std::max_element(force.begin(), force.end()));
+      std::vector<int> compressed;
+      int worst = -1;
+      double worst_margin = 0.0, worst_band = 0.0;
+      for (int e = 0; e < mesh.element_count(); ++e) {
+        const double band = std::min(settings_.tensile_strain_tolerance * mesh.elements()[e].params.axial_stiffness,
+                                     kPeakTensionFraction * peak);
+        if (!(means[e] < -band)) continue;
+        compressed.push_back(e);
+        if (worst < 0 || means[e] + band < worst_margin) {
+          worst = e;
+          worst_margin = means[e] + band;
+          worst_band = band;
+        }
+      }
+      if (compressed.empty()) {
+        solved.split_passes = pass;
+        return solved;
+      }
+      const bool at_end = worst == 0 || worst == mesh.element_count() - 1;
+      const std::string where = "element " + std::to_string(worst + 1) + " of " + elements_text(mesh) +
+                                ": three-element mean axial force " + format_value(means[worst]) +
+                                " N below the band -" + format_value(worst_band) + " N";
+      if (at_end && pass > 0 && previous_worst >= 0)
+        throw AdmissibilityError(line_.name(), "static equilibrium",
+                                 "is compressed at " + where + ", the reaction of a held " +
+                                     (worst == 0 ? "End A" : "End B") +
+                                     " that no splitting changes (tensile_safety True)",
+                                 format_value(means[worst]));
+      if (pass == kSplitPasses)
+        throw AdmissibilityError(line_.name(), "static equilibrium",
+                                 "is compressed at " + where + " after " + std::to_string(kSplitPasses) +
+                                     " splitting passes (tensile_safety True)",
+                                 format_value(means[worst]));
+      std::vector<int> split;
+      for (int e : compressed)
+        for (int k = std::max(0, e - 1); k <= std::min(mesh.element_count() - 1, e + 1); ++k) split.push_back(k);
+      std::sort(split.begin(), split.end());
+      split.erase(std::unique(split.begin(), split.end()), split.end());
+      if (mesh.element_count() + static_cast<int>(split.size()) > budget)
+        throw AdmissibilityError(line_.name(), "static equilibrium",
+                                 "is compressed at " + where + "; splitting would pass the element budget of " +
+                                     std::to_string(budget) + " (tensile_safety True)",
+                                 format_value(means[worst]));
+      auto finer = line_on(line_, split_sections(mesh, split));
+      const Eigen::VectorXd start_state = prolong_state(mesh, solved.q, *finer);
+      RouteStart start;
+      start.state = &start_state;
+      RouteAttempt next = attempt(*finer, "polish on the split mesh", start);
+      if (!next.solution)
+        throw AdmissibilityError(line_.name(), "static equilibrium",
+                                 "is compressed at " + where + " and the polish on the split mesh of " +
+                                     elements_text(*finer) + " did not converge (tensile_safety True): " + next.reason,
+                                 format_value(means[worst]));
+      const std::string route = solved.route + ", split";
+      std::vector<std::string> notes = std::move(solved.notes);
+      solved = finish(std::move(next), std::move(finer), route);
+      solved.notes.insert(solved.notes.begin(), notes.begin(), notes.end());
+      previous_worst = at_end ? worst : -1;
+    }
+  }
+
+  /// Rethrows the first route's error with the trail of the routes tried.
+  [[noreturn]] void throw_failure() const {
+    std::string trail;
+    for (const std::string& entry : trail_) trail += (trail.empty() ? "" : "; ") + entry;
+    try {
+      if (first_error_) std::rethrow_exception(first_error_);
+    } catch (const Error& error) {
+      const std::string reason = error.reason() + " (routes tried: " + trail + ")";
+      if (error.kind() == ErrorKind::kAdmissibility)
+        throw AdmissibilityError(error.object(), error.quantity(), reason, error.value());
+      throw ConvergenceError(error.object(), error.quantity(), reason, error.value());
+    }
+    throw ConvergenceError(line_.name(), "static equilibrium", "no route converged (routes tried: " + trail + ")");
+  }
+
+ private:
+  RouteAttempt attempt(const line::HermiteLine& mesh, const std::string& route, const RouteStart& start) {
+    RouteAttempt result = detail::run_route(mesh, r_a_, r_b_, settings_, start);
+    if (!result.solution) {
+      trail_.push_back(route + " (" + elements_text(mesh) + "): " + detail::failure_name(result.failure));
+      if (!first_error_) first_error_ = result.error;
+    }
+    return result;
+  }
+
+  HermiteCableStatics finish(RouteAttempt done, std::unique_ptr<line::HermiteLine> mesh, std::string route) {
+    HermiteCableStatics out = std::move(*done.solution);
+    out.mesh = std::move(mesh);
+    out.route = std::move(route);
+    out.routes_failed = trail_;
+    return out;
+  }
+
+  // sqrt(EI/T) at an end, with T from the catenary seed's stretch there.
+  double boundary_layer(const line::HermiteLine& line, int end) const {
+    const line::HermiteEndConnection& connection = end == 0 ? settings_.connections.a : settings_.connections.b;
+    if (!connection.restrained()) return HUGE_VAL;
+    const Eigen::VectorXd seed = hermite_catenary_seed(line, r_a_, r_b_);
+    const int node = end == 0 ? 0 : line.node_count() - 1;
+    const line::HermiteElementData& element = line.elements()[end == 0 ? 0 : line.element_count() - 1];
+    const double tension = element.params.axial_stiffness * (seed.segment<3>(6 * node + 3).norm() - 1.0);
+    if (!(tension > 0.0)) return HUGE_VAL;
+    return std::sqrt(element.params.bending_stiffness / tension);
+  }
+
+  static int total_segments(const std::vector<line::HermiteSection>& sections) {
+    int total = 0;
+    for (const auto& section : sections) total += section.segments;
+    return total;
+  }
+
+  static bool within_bending_length(const line::HermiteLine& line) {
+    for (const auto& element : line.elements())
+      if (element.params.unstretched_length > kCoarsestElement * bending_length(element)) return false;
+    return true;
+  }
+
+  // The continuation in buoyancy on `mesh`: the buoyant sections made neutral, solved by the
+  // continuation in EI, then their net buoyancy raised to its value at full EI, each stage a
+  // polish from the last, the step halved on a failure.
+  RouteAttempt buoyancy_continuation(const line::HermiteLine& mesh) {
+    const std::string route = "continuation in buoyancy";
+    RouteStart neutral_start;
+    neutral_start.audit = false;
+    auto neutral = line_on(mesh, buoyancy_scaled(mesh, 0.0));
+    RouteAttempt current = attempt(*neutral, route + ", neutral buoyancy", neutral_start);
+    if (!current.solution) return current;
+    int iterations = current.iterations, stages = current.solution->stages;
+    const std::string seed = current.solution->seed;
+    double fraction = 0.0, step = kBuoyancyStep;
+    while (fraction < 1.0) {
+      const double next_fraction = std::min(1.0, fraction + step);
+      const bool last = next_fraction >= 1.0;
+      std::unique_ptr<line::HermiteLine> scaled = last ? nullptr : line_on(mesh, buoyancy_scaled(mesh, next_fraction));
+      const line::HermiteLine& stage_line = last ? mesh : *scaled;
+      const Eigen::VectorXd start_state = current.solution->q;
+      RouteStart start;
+      start.state = &start_state;
+      start.audit = last;
+      RouteAttempt next = detail::run_route(stage_line, r_a_, r_b_, settings_, start);
+      iterations += next.iterations;
+      if (next.solution) {
+        stages += next.solution->stages;
+        current = std::move(next);
+        fraction = next_fraction;
+        continue;
+      }
+      step *= 0.5;
+      if (step < kSmallestBuoyancyStep) {
+        trail_.push_back(route + " (" + elements_text(mesh) + "): stalled at net buoyancy fraction " +
+                         format_value(fraction) + ", " + detail::failure_name(next.failure));
+        if (!first_error_) first_error_ = next.error;
+        return next;
+      }
+    }
+    current.solution->iterations = iterations;
+    current.solution->stages = stages;
+    current.solution->seed = seed + ", continued in buoyancy";
+    return current;
+  }
+
+  const line::HermiteLine& line_;
+  Vector3d r_a_, r_b_;
+  const HermiteCableStaticsSettings& settings_;
+  std::vector<std::string> trail_;
+  std::exception_ptr first_error_;
+};
 
 }  // namespace
 
-Eigen::VectorXd hermite_catenary_seed(const line::HermiteLine& line, const Vector3d& r_a,
-                                      const Vector3d& r_b, std::string* seed_regime) {
-  const auto& elements = line.elements();
-  math::CatenaryProblem problem;
-  problem.name = line.name();
-  for (std::size_t e = 0; e < elements.size(); ++e) {
-    const line::HermiteElementData& element = elements[e];
-    if (e == 0 || element.section != elements[e - 1].section)
-      problem.segments.push_back({0.0, element.params.axial_stiffness, element.submerged_weight});
-    problem.segments.back().length += element.params.unstretched_length;
-  }
-  // The chord's vertical plane, in the anchor frame: x from End B toward End A, z up.
-  Vector3d horizontal(r_a.x() - r_b.x(), r_a.y() - r_b.y(), 0.0);
-  problem.horizontal_span = horizontal.norm();
-  horizontal = problem.horizontal_span > 0.0 ? Vector3d(horizontal / problem.horizontal_span)
-                                             : Vector3d::UnitX();
-  problem.vertical_rise = r_a.z() - r_b.z();
-  problem.anchor_on_seabed = end_b_on_seabed(line, r_b);
-  math::CatenarySolution solution = math::solve_catenary(problem);
-  math::CatenaryProfile profile(problem, solution);
-  // A line above the still waterline carries its dry weight there (the static solve recovers
-  // that buoyancy): the sections are split where the profile crosses z = 0 and re-solved.
-  for (int pass = 0; pass < kSeedWaterlinePasses; ++pass) {
-    std::vector<math::CatenarySegment> split = split_at_waterline(line, profile, r_b.z());
-    if (same_pieces(split, problem.segments, 1e-9 * line.unstretched_length())) break;  // wholly below: as it was
-    problem.segments = std::move(split);
-    solution = math::solve_catenary(problem);
-    profile = math::CatenaryProfile(problem, solution);
-  }
-  if (seed_regime) *seed_regime = std::string("catenary (") + math::regime_name(solution.regime) + ")";
-
-  Eigen::VectorXd q(line.dof_count());
-  const auto& arc = line.node_arc_length();
-  for (int i = 0; i < line.node_count(); ++i) {
-    const double s = std::min(arc[i], profile.length());
-    const math::CatenaryPoint point = profile.at(s);
-    q.segment<3>(6 * i) = r_b + point.x * horizontal + point.z * Vector3d::UnitZ();
-    const line::HermiteElementData& element = elements[std::min(i, line.element_count() - 1)];
-    // Along the arc (End A toward End B) the line runs against its tension's pull toward End A.
-    Vector3d direction = -(point.horizontal_tension * horizontal + point.vertical_tension * Vector3d::UnitZ());
-    if (!(direction.norm() > 1e-12 * std::max(1.0, point.tension))) direction = -horizontal;
-    q.segment<3>(6 * i + 3) =
-        (1.0 + point.tension / element.params.axial_stiffness) * direction.normalized();
-  }
-  // The end positions exactly (the profile closes to round-off).
-  q.segment<3>(0) = r_a;
-  q.segment<3>(6 * (line.node_count() - 1)) = r_b;
-  return q;
-}
-
 HermiteCableStatics solve_hermite_cable_statics(const line::HermiteLine& line, const Vector3d& r_a,
-                                                const Vector3d& r_b,
-                                                const HermiteCableStaticsSettings& settings,
+                                                const Vector3d& r_b, const HermiteCableStaticsSettings& settings,
                                                 MessageSink* messages) {
-  HermiteCableStatics out;
-  out.q = hermite_catenary_seed(line, r_a, r_b, &out.seed);
-  const line::HermiteDofMap map(line.node_count(), true, true, settings.connections, line.name());
-  map.project(out.q);  // a Rigid end's tangent on its ray from the start
-  const double static_tolerance = std::min(1e-6, settings.dynamic_tolerance);
-
-  // Step 2: lambda from a bending length of a quarter of the shortest element up to 1.
-  double lambda = 1.0;
-  for (const auto& element : line.elements()) {
-    const double quarter = 0.25 * element.params.unstretched_length;
-    const double w = std::abs(element.submerged_weight);
-    if (w > 0.0) lambda = std::min(lambda, quarter * quarter * quarter * w / element.params.bending_stiffness);
+  RouteSolver solver(line, r_a, r_b, settings);
+  std::optional<HermiteCableStatics> solved;
+  if (settings.route == HermiteStaticsRoute::kSequenced) {
+    solved = solver.sequenced();
+    if (!solved) solved = solver.continuation_routes();
+  } else {
+    solved = solver.continuation_routes();
+    if (!solved) solved = solver.fallbacks();
   }
-  HermiteMinimiserSettings stage_settings;
-  stage_settings.max_iterations = settings.max_stage_iterations;
-  stage_settings.tolerance = kFloorSuspended;
-  line::HermiteStaticOptions options;
-  options.buoyancy_recovery = true;  // the deck waterline z = 0 (spec "Buoyancy and wetting")
-  double growth = settings.continuation_growth;
-  double accepted_lambda = 0.0;  // the last stage that converged (0: none yet)
-  bool first = true;
-  while (true) {
-    options.bending_factor = lambda;
-    const bool last_stage = lambda >= 1.0;
-    stage_settings.tolerance = last_stage ? static_tolerance : kFloorSuspended;
-    Eigen::VectorXd trial = out.q;
-    const HermiteMinimiserResult stage = minimise_hermite_energy(line, trial, map, options, stage_settings);
-    out.iterations += stage.iterations;
-    ++out.stages;
-    out.residual_norm = stage.residual_norm;
-    const bool jumped = !first && largest_node_move(line, trial, out.q) > kLargestStageJump * line.unstretched_length();
-    const double floor = count_grounded(line, trial) > 0 ? kFloorGrounded : kFloorSuspended;
-    const bool acceptable = stage.converged || (last_stage && stage.residual_norm <= floor);
-    if (acceptable && !jumped) {
-      out.q = trial;
-      if (last_stage) {
-        out.accepted_tolerance = stage.converged ? static_tolerance : floor;
-        if (!stage.converged && messages)
-          messages->warning(line.name() + ": static residual floor " + format_value(stage.residual_norm) +
-                            " above the static tolerance, accepted at " + format_value(floor));
-        break;
-      }
-      first = false;
-      accepted_lambda = lambda;
-      lambda = std::min(1.0, lambda * growth);
-      continue;
-    }
-    if (first && !last_stage) {
-      // A first stage that does not converge is restarted at full EI (spec step 2).
-      lambda = 1.0;
-      first = false;
-      continue;
-    }
-    if (accepted_lambda > 0.0 && growth > 1.2) {
-      // Retry the stage at a smaller step from the last accepted lambda.
-      growth = std::sqrt(growth);
-      lambda = std::min(1.0, accepted_lambda * growth);
-      continue;
-    }
-    throw ConvergenceError(line.name(), "static equilibrium",
-                           "the continuation in EI stalled at lambda = " + format_value(lambda) +
-                               " with residual " + format_value(stage.residual_norm),
-                           format_value(stage.residual_norm));
-  }
-
-  // Step 4: the physical-branch audit.
-  if (!tangent_positive_definite(line, out.q, map, options))
-    throw AdmissibilityError(line.name(), "static equilibrium",
-                             "is unstable: the tangent is not positive definite", "");
-  for (int e = 0; e < line.element_count(); ++e) {
-    const double L0 = line.elements()[e].params.unstretched_length;
-    out.largest_fold = std::max(
-        out.largest_fold, L0 * line::hermite_peak_curvature(line.element_dofs(out.q, e), L0).value);
-  }
-  if (out.largest_fold > kFoldLimit)
-    throw AdmissibilityError(line.name(), "static equilibrium",
-                             "is folded: an element turns by L0 kappa above 0.7", format_value(out.largest_fold));
-  require_no_self_contact(line, out.q);
-
-  out.node_curvature = line.node_curvature(out.q);
-  out.element_mean_axial_force = line.element_mean_axial_force(out.q);
-  out.most_compressive_mean = HUGE_VAL;
-  const auto& elements = line.elements();
-  for (int e = 0; e < line.element_count(); ++e) {
-    double sum = 0.0, length = 0.0;
-    for (int k = std::max(0, e - 1); k <= std::min(line.element_count() - 1, e + 1); ++k) {
-      sum += out.element_mean_axial_force[k] * elements[k].params.unstretched_length;
-      length += elements[k].params.unstretched_length;
-    }
-    out.most_compressive_mean = std::min(out.most_compressive_mean, sum / length);
-  }
-  out.grounded_nodes = count_grounded(line, out.q);
-
-  Eigen::VectorXd residual(line.dof_count());
-  line.evaluate_static(out.q, options, residual, nullptr, map);
-  const int last = line.node_count() - 1;
-  out.end_a_force = -residual.segment<3>(0);
-  out.end_b_force = -residual.segment<3>(6 * last);
-  out.end_a_moment = map.connection_moment(out.q, residual, 0);
-  out.end_b_moment = map.connection_moment(out.q, residual, 1);
-  if (messages)
+  if (!solved) solver.throw_failure();
+  HermiteCableStatics out = std::move(*solved);
+  if (settings.reject_compression) out = solver.split_compression(std::move(out));
+  if (messages) {
+    for (const std::string& note : out.notes) messages->warning(note);
+    if (out.mesh)
+      messages->warning(line.name() + ": finite-EI statics on a remeshed line of " +
+                        std::to_string(out.mesh->element_count()) + " elements (deck mesh " +
+                        std::to_string(line.element_count()) + " elements; " + out.route +
+                        "); the line's nodes, outputs and dynamics follow that mesh");
+    else if (out.route != "continuation on the deck mesh")
+      messages->info(line.name() + ": finite-EI statics by " + out.route);
+    for (const std::string& failed : out.routes_failed) messages->info(line.name() + ": before it, " + failed);
     messages->info(line.name() + ": Hermite static equilibrium from the " + out.seed + " seed (" +
-                   std::to_string(out.stages) + " stages, " + std::to_string(out.iterations) +
-                   " iterations)");
+                   std::to_string(out.stages) + " stages, " + std::to_string(out.iterations) + " iterations)");
+  }
   return out;
 }
 

@@ -10,13 +10,18 @@
 //      (1e-5 on the seabed) and reported;
 //   4. the physical-branch audit: stable (positive definite tangent), unfolded
 //      (L0 kappa <= 0.7), clear of self-contact; element-mean compression reported.
-// Built so far: pinned, rotational-spring and Rigid ends (spec "End connections (Hermite
-// lines)": the springs are part of the energy at full value in every stage, a Rigid tangent is
-// on its ray from the seed on), still water with the buoyancy lost above z = 0 recovered
-// (line/hermite_waterline), no mesh refinement, no fallbacks
-// (docs/theory_hermite_cable.md lists what remains).
+// A route that fails on a deck mesh too coarse for the bending length is repeated on a refined
+// mesh (or one graded toward a restrained end); a compressed state is split before it is
+// rejected (tensile_safety True); the fallback list (continuation in buoyancy for a
+// net-buoyant line, mesh sequencing) follows a failing route, and `sequenced` runs the mesh
+// sequencing first (statics/hermite_mesh, statics/hermite_static_route).
+// Pinned, rotational-spring and Rigid ends (spec "End connections (Hermite lines)": the
+// springs are part of the energy at full value in every stage, a Rigid tangent is on its ray
+// from the seed on), still water with the buoyancy lost above z = 0 recovered
+// (line/hermite_waterline) (docs/theory_hermite_cable.md lists what remains).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -27,7 +32,22 @@
 
 namespace cabledyn::statics {
 
+/// cable_statics: the route tried first (docs/options.md).
+enum class HermiteStaticsRoute {
+  kContinuation,  ///< continuation in EI on the deck mesh (refined when too coarse), then the fallbacks
+  kSequenced,     ///< mesh sequencing first, the continuation route as its fallback
+};
+
 struct HermiteCableStaticsSettings {
+  HermiteStaticsRoute route{HermiteStaticsRoute::kContinuation};
+  /// tensile_safety True: element-mean compression is split (step 4) and then rejected by name.
+  bool reject_compression{false};
+  double tensile_strain_tolerance{2e-6};
+  /// The elements a splitting may reach, as a multiple of the element count it starts from.
+  int split_element_budget_factor{4};
+  /// Verification hook: the continuation route (with its refinements) is treated as failed,
+  /// so that the fallback list runs. Never set outside tests.
+  bool skip_continuation_route_for_test{false};
   /// The dynamic relative tolerance; the static one is min(1e-6, this).
   double dynamic_tolerance{1e-8};
   /// Growth of lambda from one continuation stage to the next.
@@ -38,7 +58,16 @@ struct HermiteCableStaticsSettings {
 };
 
 struct HermiteCableStatics {
-  Eigen::VectorXd q;                 ///< the equilibrium, 6 n
+  /// The mesh q lives on when it is not the line's own (refined, graded, split or sequenced
+  /// onto another mesh; spec step 3: the refined mesh is the line's mesh from then on); null:
+  /// the line's own mesh.
+  std::unique_ptr<line::HermiteLine> mesh;
+  const line::HermiteLine& line_or(const line::HermiteLine& own) const { return mesh ? *mesh : own; }
+  std::string route;                 ///< the route that gave the state, for the report
+  std::vector<std::string> routes_failed;  ///< the routes tried before it and how each failed
+  std::vector<std::string> notes;    ///< warnings of the accepted route (residual floor, ...)
+  int split_passes{0};               ///< compression splitting passes (step 4)
+  Eigen::VectorXd q;                 ///< the equilibrium, 6 n (of line_or(line))
   Eigen::Vector3d end_a_force;       ///< force the line exerts on its End A support, N
   Eigen::Vector3d end_b_force;       ///< force the line exerts on its End B support, N
   /// The connection moment the line exerts on the object holding End A / End B (N m; zero at a
@@ -58,11 +87,13 @@ struct HermiteCableStatics {
 };
 
 /// Solves the static equilibrium with both end positions held at r_a (End A) and r_b (End B)
-/// and their tangents restrained as settings.connections say (pinned by default).
-/// Throws ConvergenceError naming the line, the stage (lambda) and the residual when a stage
-/// or the polish does not converge; AdmissibilityError naming the line when the audit rejects
-/// the state (unstable, folded, self-contact); whatever the catenary seed throws (a span the
-/// line cannot hang across) passes through with the line's name.
+/// and their tangents restrained as settings.connections say (pinned by default). The state
+/// may live on another mesh than the line's (result.mesh), reported through messages.
+/// Throws ConvergenceError naming the line, the stage (lambda) and the residual when no route
+/// converges, AdmissibilityError naming the line when the audit rejects every route's state
+/// (unstable, folded, self-contact) or, with reject_compression, the compression that
+/// splitting does not relieve; the message lists the routes tried. Whatever the catenary seed
+/// throws (a span the line cannot hang across) passes through with the line's name.
 HermiteCableStatics solve_hermite_cable_statics(const line::HermiteLine& line,
                                                 const Eigen::Vector3d& r_a,
                                                 const Eigen::Vector3d& r_b,

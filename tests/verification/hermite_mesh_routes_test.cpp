@@ -1,0 +1,174 @@
+// Verification: the routes of the Hermite statics beyond the continuation on the deck mesh
+// (spec "Static equilibrium / Hermite path", steps 3 and 4 and the fallback list) reach the
+// equilibrium that the same discretisation gives directly:
+// - a deck mesh too coarse for the bending length, refined, against the fine mesh given
+//   directly (the same equations, so positions to the solver tolerance);
+// - a mesh graded toward a clamped end against a uniformly fine mesh (the discretisation
+//   error of the boundary layer);
+// - the fallbacks (continuation in buoyancy, mesh sequencing), forced by the test hook,
+//   against the main route on the Gulf of Mexico lazy wave (the spec quotes 2e-5 m and
+//   1e-6 1/m on the Lozon cables);
+// - the splitting of a compressed window before rejecting it, and the named errors.
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "cabledyn_core/base/errors.hpp"
+#include "cabledyn_core/base/message_sink.hpp"
+#include "cabledyn_core/statics/hermite_cable_statics.hpp"
+#include "cabledyn_core/statics/hermite_mesh.hpp"
+#include "support/gomex80_lazy_wave.hpp"
+
+namespace cabledyn::statics {
+namespace {
+
+using Eigen::Vector3d;
+
+// Largest node position difference (m) and node curvature difference (1/m) of two solutions
+// on meshes with the same nodes.
+struct Gap {
+  double position{0.0};
+  double curvature{0.0};
+};
+
+Gap gap_between(const HermiteCableStatics& a, const HermiteCableStatics& b) {
+  Gap gap;
+  EXPECT_EQ(a.q.size(), b.q.size());
+  if (a.q.size() != b.q.size()) return {HUGE_VAL, HUGE_VAL};
+  for (Eigen::Index i = 0; i < a.q.size() / 6; ++i)
+    gap.position = std::max(gap.position, (a.q.segment<3>(6 * i) - b.q.segment<3>(6 * i)).norm());
+  for (std::size_t i = 0; i < a.node_curvature.size(); ++i)
+    gap.curvature = std::max(gap.curvature, std::abs(a.node_curvature[i] - b.node_curvature[i]));
+  return gap;
+}
+
+HermiteCableStatics solve(const line::HermiteLine& line, const HermiteCableStaticsSettings& settings = {},
+                          MessageSink* messages = nullptr) {
+  return solve_hermite_cable_statics(line, test::kGomex80HangOff, test::kGomex80Anchor, settings, messages);
+}
+
+TEST(HermiteMeshRoutes, CoarseDeckMeshIsRefinedToTheFineMeshEquilibrium) {
+  // 17 m elements against a 5 m bending length: the route on the deck mesh fails (a fold or
+  // a stalled continuation), is repeated on the mesh refined 8 times (2.1 m elements, at most
+  // half the bending length), and gives the equilibrium of that mesh given directly.
+  const line::HermiteLine coarse = test::gomex80_lazy_wave(4, 3, 3);
+  MessageSink messages;
+  const HermiteCableStatics refined = solve(coarse, {}, &messages);
+  ASSERT_TRUE(refined.mesh);
+  EXPECT_EQ(refined.mesh->element_count(), 80);
+  const HermiteCableStatics direct = solve(test::gomex80_lazy_wave(32, 24, 24));
+  EXPECT_FALSE(direct.mesh);
+  const Gap gap = gap_between(refined, direct);
+  EXPECT_LT(gap.position, 2e-5);
+  EXPECT_LT(gap.curvature, 1e-6);
+  EXPECT_NEAR(refined.end_a_force.norm(), direct.end_a_force.norm(), 1e-6 * direct.end_a_force.norm());
+  // The refinement is reported, naming the line and the element count.
+  bool reported = false;
+  for (const Message& message : messages.messages())
+    reported |= message.text.find("line 1: finite-EI statics on a remeshed line of 80 elements (deck mesh 10 elements") !=
+                std::string::npos;
+  EXPECT_TRUE(reported);
+  std::cout << "refined route: " << refined.route << "; gap " << gap.position << " m, " << gap.curvature
+            << " 1/m; FairTen " << refined.end_a_force.norm() << " N\n";
+  RecordProperty("position_gap_m", std::to_string(gap.position));
+  RecordProperty("curvature_gap_per_m", std::to_string(gap.curvature));
+}
+
+TEST(HermiteMeshRoutes, GradedMeshTowardAClampMatchesAUniformlyFineMesh) {
+  // The hang-off clamped (Rigid) 30 deg off its pinned static tangent on 14 / 10 / 8 elements
+  // (4.9 m at End A, against a boundary layer sqrt(EI/T) = 1.46 m): the route on the deck mesh
+  // does not converge, and is repeated on the mesh graded toward End A (first element half the
+  // layer, ratio 1.3). Against the same cable on a uniform mesh 8 times finer: the clamp
+  // moment and the end forces.
+  const line::HermiteLine base = test::gomex80_lazy_wave(14, 10, 8);
+  HermiteCableStaticsSettings settings;
+  settings.connections.a.kind = line::HermiteEndKind::kRigid;
+  settings.connections.a.direction =
+      Eigen::AngleAxisd(-30.0 * std::numbers::pi / 180.0, Vector3d::UnitY()) * Vector3d(0.1461, 0.0, -0.9893);
+  MessageSink messages;
+  const HermiteCableStatics graded = solve(base, settings, &messages);
+  ASSERT_TRUE(graded.mesh);
+  EXPECT_EQ(graded.route, "continuation on a mesh graded toward End A");
+  ASSERT_FALSE(graded.routes_failed.empty());
+  EXPECT_EQ(graded.routes_failed.front().rfind("continuation on the deck mesh (32 elements)", 0), 0u)
+      << graded.routes_failed.front();
+  const line::HermiteLine& mesh = *graded.mesh;
+  const double layer = std::sqrt(1.99e4 / graded.end_a_force.norm());
+  EXPECT_LT(mesh.elements().front().params.unstretched_length, 0.55 * layer);
+  EXPECT_EQ(mesh.elements().back().params.unstretched_length, base.elements().back().params.unstretched_length);
+  const HermiteCableStatics fine = solve(test::gomex80_lazy_wave(112, 80, 64), settings);
+  ASSERT_FALSE(fine.mesh);
+  const double reference = fine.end_a_moment.norm();
+  const double moment_error = std::abs(graded.end_a_moment.norm() - reference) / reference;
+  const double tension_error = std::abs(graded.end_a_force.norm() - fine.end_a_force.norm()) / fine.end_a_force.norm();
+  std::cout << "graded toward the clamp (" << mesh.element_count() << " elements, first "
+            << mesh.elements().front().params.unstretched_length << " m): clamp moment " << graded.end_a_moment.norm()
+            << " N m against " << reference << " N m on 256 uniform elements (" << moment_error << "), FairTen "
+            << graded.end_a_force.norm() << " against " << fine.end_a_force.norm() << " N (" << tension_error << ")\n";
+  // The interior keeps the deck's 4.9 m elements (one bending length), whose own error is
+  // 8e-4 of the fairlead tension on the pinned cable (9312.7 N against 9320.2 N): the bands
+  // are set above it, the moment's at ten times the tension's relative band.
+  EXPECT_LT(moment_error, 2e-2);
+  EXPECT_LT(tension_error, 2e-3);
+  RecordProperty("graded_moment_error", std::to_string(moment_error));
+  RecordProperty("graded_tension_error", std::to_string(tension_error));
+}
+
+TEST(HermiteMeshRoutes, CompressionThatSplittingDoesNotRelieveIsNamed) {
+  // The anchor clamped 60 deg up from the seabed on 28 / 20 / 16 elements: the clamp pushes
+  // the grounded run into compression near End B. Admissible (and reported) by default; with
+  // tensile_safety True the compressed windows are split twice and the compression is then
+  // named with its element, mean and band.
+  const line::HermiteLine base = test::gomex80_lazy_wave(28, 20, 16);
+  HermiteCableStaticsSettings settings;
+  settings.connections.b.kind = line::HermiteEndKind::kRigid;
+  settings.connections.b.direction =
+      Eigen::AngleAxisd(60.0 * std::numbers::pi / 180.0, Vector3d::UnitY()) * Vector3d::UnitX();
+  const HermiteCableStatics admitted = solve(base, settings);
+  EXPECT_LT(admitted.most_compressive_mean, -10.0);
+  settings.reject_compression = true;
+  try {
+    (void)solve(base, settings);
+    FAIL() << "a compressed state was accepted with tensile_safety True";
+  } catch (const AdmissibilityError& error) {
+    const std::string text = error.what();
+    std::cout << text << "\n";
+    EXPECT_EQ(text.rfind("line 1", 0), 0u) << text;
+    EXPECT_NE(text.find("is compressed at element"), std::string::npos) << text;
+    EXPECT_NE(text.find("after 2 splitting passes (tensile_safety True)"), std::string::npos) << text;
+  }
+}
+
+TEST(HermiteMeshRoutes, FallbacksForcedByTheTestHookReachTheMainRouteEquilibrium) {
+  // The spec: on the Lozon cables the routes agree to the solver tolerance (positions within
+  // 2e-5 m, curvature within 1e-6 1/m). The Gulf of Mexico cable at half its deck mesh.
+  const line::HermiteLine line = test::gomex80_lazy_wave(224, 160, 128);
+  const HermiteCableStatics main = solve(line);
+  EXPECT_EQ(main.route, "continuation on the deck mesh");
+  HermiteCableStaticsSettings forced;
+  forced.skip_continuation_route_for_test = true;
+  const HermiteCableStatics buoyancy = solve(line, forced);
+  EXPECT_EQ(buoyancy.route, "continuation in buoyancy");
+  const Gap buoyancy_gap = gap_between(buoyancy, main);
+  EXPECT_LT(buoyancy_gap.position, 2e-5);
+  EXPECT_LT(buoyancy_gap.curvature, 1e-6);
+  HermiteCableStaticsSettings sequenced;
+  sequenced.route = HermiteStaticsRoute::kSequenced;
+  const HermiteCableStatics by_levels = solve(line, sequenced);
+  EXPECT_EQ(by_levels.route.rfind("mesh sequencing", 0), 0u) << by_levels.route;
+  EXPECT_FALSE(by_levels.mesh);  // polished finally on the user mesh
+  const Gap sequenced_gap = gap_between(by_levels, main);
+  EXPECT_LT(sequenced_gap.position, 2e-5);
+  EXPECT_LT(sequenced_gap.curvature, 1e-6);
+  std::cout << "buoyancy continuation: " << buoyancy_gap.position << " m, " << buoyancy_gap.curvature
+            << " 1/m; mesh sequencing (" << by_levels.route << ", " << by_levels.seed << "): " << sequenced_gap.position
+            << " m, " << sequenced_gap.curvature << " 1/m\n";
+  RecordProperty("buoyancy_position_gap_m", std::to_string(buoyancy_gap.position));
+  RecordProperty("sequenced_position_gap_m", std::to_string(sequenced_gap.position));
+}
+
+}  // namespace
+}  // namespace cabledyn::statics

@@ -51,7 +51,9 @@ std::vector<io::ChannelSpec> channels_of(const deck::Deck& deck, const Model& mo
 }
 
 std::vector<std::pair<std::string, std::string>> gomex80_mesh(int bare_a, int buoy, int bare_b, int node) {
-  const std::string channel = "N" + std::to_string(node) + "\"";
+  std::string channel = "N";
+  channel += std::to_string(node);
+  channel += '"';
   return {{"1       bare      68.114   448", "1       bare      68.114   " + std::to_string(bare_a)},
           {"1       buoy      50.000   320", "1       buoy      50.000   " + std::to_string(buoy)},
           {"1       bare      52.101   256", "1       bare      52.101   " + std::to_string(bare_b)},

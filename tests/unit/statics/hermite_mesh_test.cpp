@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 
 #include "cabledyn_core/base/errors.hpp"
@@ -33,15 +34,18 @@ Eigen::VectorXd cubic_state(const line::HermiteLine& line) {
 }
 
 TEST(HermiteMesh, RefinementFactorMakesElementsAtMostHalfTheBendingLength) {
-  // Gomex80: bare w = 157.8 N/m, EI 1.99e4: bending length 5.01 m; buoy |w| = 81.6 N/m: 6.29 m.
+  // Gomex80 bare: w = (36.7 - 1025 pi/4 0.16^2) g = 157.8 N/m, EI 1.99e4: (EI/w)^(1/3) = 5.01 m.
   const line::HermiteLine coarse = test::gomex80_lazy_wave(4, 3, 3);  // 17.0 / 16.7 / 17.4 m elements
-  EXPECT_NEAR(bending_length(coarse.elements().front()), 5.0130, 1e-3);
+  const double bare_w = (36.7 - 1025.0 * 0.25 * std::numbers::pi * 0.16 * 0.16) * 9.80665;
+  EXPECT_NEAR(bending_length(coarse.elements().front()), std::cbrt(1.99e4 / bare_w), 1e-12);
   const int factor = refinement_factor(coarse);
   EXPECT_EQ(factor, 8);
   for (const auto& element : coarse.elements())
     EXPECT_LE(element.params.unstretched_length / factor, 0.5 * bending_length(element));
-  // A mesh that resolves it already needs none.
-  EXPECT_EQ(refinement_factor(test::gomex80_lazy_wave(28, 20, 16)), 1);
+  // A mesh that resolves it already needs none (2.43 / 2.50 / 2.37 m elements against half
+  // bending lengths of 2.51 / 3.15 / 2.51 m); one section too coarse sets the factor.
+  EXPECT_EQ(refinement_factor(test::gomex80_lazy_wave(28, 20, 22)), 1);
+  EXPECT_EQ(refinement_factor(test::gomex80_lazy_wave(28, 20, 16)), 2);
   // Equal sections stay equal: the refined mesh is the deck mesh with NumSegs x factor.
   const std::vector<line::HermiteSection> refined = refined_sections(coarse.sections(), factor);
   EXPECT_EQ(refined[0].segments, 32);

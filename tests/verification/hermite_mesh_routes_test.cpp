@@ -117,6 +117,47 @@ TEST(HermiteMeshRoutes, GradedMeshTowardAClampMatchesAUniformlyFineMesh) {
   RecordProperty("graded_tension_error", std::to_string(tension_error));
 }
 
+TEST(HermiteMeshRoutes, CompressedWindowOfACoarseMeshIsSplitAndRelieved) {
+  // On 14 / 10 / 12 elements over a stiff seabed (kBot 1e6) the touchdown element of the
+  // coarse mesh dips into compression between tensile neighbours (its three-element mean
+  // below the band -min(2e-6 EA, 1e-3 peak)); with tensile_safety True the window and its
+  // neighbours are split and the state polished again, and the compression goes (spec step 4:
+  // "a coarse element can dip where the line is in tension"). The split state against the
+  // same cable on a uniform mesh 4 times finer.
+  env::Environment environment;
+  environment.water_depth = 80.0;
+  environment.seabed_stiffness = 1e6;
+  auto cable = [&](int a, int b, int c) {
+    return line::HermiteLine("line 1",
+                             {test::gomex80_section("bare", 0.160, 36.70, 68.114, a),
+                              test::gomex80_section("buoy", 0.290, 59.53, 50.0, b),
+                              test::gomex80_section("bare", 0.160, 36.70, 52.101, c)},
+                             environment);
+  };
+  const line::HermiteLine coarse = cable(14, 10, 12);
+  const HermiteCableStatics admitted = solve(coarse);
+  const double band = std::min(2e-6 * 4.69e8, 1e-3 * *std::max_element(admitted.element_mean_axial_force.begin(),
+                                                                        admitted.element_mean_axial_force.end()));
+  EXPECT_LT(admitted.most_compressive_mean, -band);
+  HermiteCableStaticsSettings settings;
+  settings.reject_compression = true;
+  const HermiteCableStatics split = solve(coarse, settings);
+  ASSERT_TRUE(split.mesh);
+  EXPECT_GT(split.split_passes, 0);
+  EXPECT_GT(split.mesh->element_count(), coarse.element_count());
+  EXPECT_GT(split.most_compressive_mean, -band);
+  const HermiteCableStatics fine = solve(cable(56, 40, 48));
+  EXPECT_GT(fine.most_compressive_mean, -band);
+  const double tension_gap = std::abs(split.end_a_force.norm() - fine.end_a_force.norm()) / fine.end_a_force.norm();
+  std::cout << "split: " << split.split_passes << " passes, " << coarse.element_count() << " -> "
+            << split.mesh->element_count() << " elements; least three-element mean " << admitted.most_compressive_mean
+            << " N -> " << split.most_compressive_mean << " N (band -" << band << " N; fine mesh "
+            << fine.most_compressive_mean << " N); FairTen " << split.end_a_force.norm() << " against "
+            << fine.end_a_force.norm() << " N (" << tension_gap << ")\n";
+  EXPECT_LT(tension_gap, 2e-3);  // the 4.9 m interior elements' error (8e-4 on the pinned cable)
+  RecordProperty("split_elements", std::to_string(split.mesh->element_count()));
+}
+
 TEST(HermiteMeshRoutes, CompressionThatSplittingDoesNotRelieveIsNamed) {
   // The anchor clamped 60 deg up from the seabed on 28 / 20 / 16 elements: the clamp pushes
   // the grounded run into compression near End B. Admissible (and reported) by default; with

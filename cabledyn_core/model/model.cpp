@@ -330,8 +330,10 @@ void Model::use_dynamic_fluid(std::shared_ptr<const env::FluidField> fluid) {
                      format_value(time_));
   spec_.sea = std::move(fluid);
   for (auto& runtime : lines_) runtime->stepper->set_fluid(spec_.sea.get());
-  for (auto& runtime : hermite_)
+  for (auto& runtime : hermite_) {
+    runtime->fluid = spec_.sea.get();  // a stepper rebuilt on a refined mesh reads it too
     if (runtime->stepper) runtime->stepper->set_fluid(spec_.sea.get());
+  }
 }
 
 void Model::use_dynamic_fluid(std::shared_ptr<env::HostFluidField> fluid) {

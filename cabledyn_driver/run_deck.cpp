@@ -271,12 +271,19 @@ int run_deck(const std::string& deck_path, const std::string& out_root, std::ost
   print_banner(err);
   err << " Parsing CableDyn input file: " << deck_path << "\n";
   PreparedDeck prepared;
+  // The model's warnings (a remeshed cable, a large control command) reach the console; its
+  // informational messages do not (the driver prints its own summary of them).
+  MessageSink messages;
+  messages.set_listener([&err](const Message& message) {
+    if (message.severity != Severity::kInfo)
+      err << (message.severity == Severity::kWarning ? "WARNING: " : "ERROR: ") << message.text << "\n";
+  });
   std::optional<model::Model> model;
   std::vector<io::ChannelSpec> channels;
   try {
     prepared = prepare(deck_path);
     note_ignored_moordyn_options(prepared.deck, err);
-    model.emplace(prepared.spec);
+    model.emplace(prepared.spec, &messages);
     channels = checked_channels(prepared.deck, *model);
   } catch (const deck::DeckError& error) {
     err << "CableDyn_DeckDriver: " << error.what() << "\n";

@@ -39,6 +39,12 @@ if(CABLEDYN_BUILD_TESTS)
   # of derived types with allocatable components at -O3.
   target_compile_options(md_core_replay_test PRIVATE -std=f2008 -Wall -Werror
     -Wno-uninitialized -Wno-maybe-uninitialized)
+  # ServoDyn's cable control through the adapter core against the driver's controlFile route.
+  add_executable(md_core_control_test
+    "${PROJECT_SOURCE_DIR}/tests/integration/openfast_glue/md_core_control_test.f90")
+  target_link_libraries(md_core_control_test PRIVATE cabledyn_md_core)
+  target_compile_options(md_core_control_test PRIVATE -std=f2008 -Wall -Werror
+    -Wno-uninitialized -Wno-maybe-uninitialized)
 endif()
 
 install(FILES cabledyn_capi.f90 DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/cabledyn")

@@ -43,6 +43,14 @@ if(TARGET md_core_replay_test)
     COMMAND md_core_replay_test "${CABLEDYN_OC3_HOST_DECK}")
   set_tests_properties(openfast_glue.core_replays_the_openfast_calling_sequence PROPERTIES LABELS integration)
 endif()
+if(TARGET md_core_control_test)
+  set(md_control_scratch "${CMAKE_CURRENT_BINARY_DIR}/md_core_control")
+  file(MAKE_DIRECTORY "${md_control_scratch}")
+  add_test(NAME openfast_glue.servodyn_cable_control_matches_the_control_file_route
+    COMMAND md_core_control_test $<TARGET_FILE:cabledyn_driver> "${md_control_scratch}")
+  set_tests_properties(openfast_glue.servodyn_cable_control_matches_the_control_file_route PROPERTIES
+    LABELS integration)
+endif()
 
 add_test(NAME driver.version COMMAND cabledyn_driver --version)
 set_tests_properties(driver.version PROPERTIES PASS_REGULAR_EXPRESSION "CableDyn  v${PROJECT_VERSION}")

@@ -45,7 +45,7 @@ contains
     type(cd_md_core) :: core
     type(cd_md_host) :: host
     integer(c_int8_t), allocatable :: bytes(:)
-    integer :: status, k
+    integer :: status, k, n_control
     character(len=:), allocatable :: message
     integer(IntKi) :: ErrStat2
     character(ErrMsgLen) :: ErrMsg2
@@ -89,7 +89,24 @@ contains
     call pack_words(bytes, x%states)
 
     call interface_meshes(core, u, y, ErrStat2, ErrMsg2); if (Failed()) return
-    allocate(u%DeltaL(0), u%DeltaLdot(0), InitOut%CableCChanRqst(0))
+    ! ServoDyn's cable control as MoorDyn-F sizes it: one DeltaL/DeltaLdot per channel up to the
+    ! deck's highest CONTROL ChannelID, requested where a CONTROL row assigns the channel (the
+    ! glue may enlarge the arrays to ServoDyn's channel count; the extra ones are ignored).
+    n_control = cd_md_control_count(core)
+    call AllocAry(u%DeltaL, n_control, "u%DeltaL", ErrStat2, ErrMsg2); if (Failed()) return
+    call AllocAry(u%DeltaLdot, n_control, "u%DeltaLdot", ErrStat2, ErrMsg2); if (Failed()) return
+    call AllocAry(InitOut%CableCChanRqst, n_control, "InitOut%CableCChanRqst", ErrStat2, ErrMsg2); if (Failed()) return
+    u%DeltaL = 0
+    u%DeltaLdot = 0
+    InitOut%CableCChanRqst = core%control_requested
+    if (n_control > 0 .and. InitInp%Linearize) then
+      ! DeltaL is not registered as a linearization input (the original rejects CONTROL there).
+      call SetErrStat(ErrID_Fatal, "CableDyn: OpenFAST linearization of a deck with CONTROL rows is not " // &
+                      "supported (ServoDyn's DeltaL is not a linearization input)", ErrStat, ErrMsg, "MD_Init")
+      return
+    end if
+    if (n_control > 0) call WrScr(" CableDyn: " // trim(Num2LStr(n_control)) // &
+                                  " CONTROL channel(s) take ServoDyn's CableDeltaL / CableDeltaLdot")
     ! The deck's OUTPUTS channels are the module's WriteOutput, in deck order (OpenFAST writes
     ! them to its .out beside the other modules'); names and units as CableDyn reports them.
     p%NumOuts = cd_md_channel_count(core)
@@ -130,7 +147,8 @@ contains
     character(*), intent(out) :: ErrMsg
     type(cd_md_motion) :: motions(size(u))
     integer(c_int8_t), allocatable :: bytes(:)
-    integer :: k, status, slot
+    real(c_double), allocatable :: delta_l(:, :), delta_l_dot(:, :)
+    integer :: k, status, slot, n_control
     character(len=:), allocatable :: message
 
     ErrStat = ErrID_None
@@ -139,8 +157,28 @@ contains
     do k = 1, size(u)
       motions(k) = interface_motion(u(k)%CoupledKinematics(1))
     end do
+    ! Each input's first n_control DeltaL/DeltaLdot (the glue may send ServoDyn's longer arrays).
+    n_control = cd_md_control_count(cores(slot))
+    allocate(delta_l(n_control, size(u)), delta_l_dot(n_control, size(u)))
+    do k = 1, size(u)
+      if (n_control == 0) exit
+      if (.not. (allocated(u(k)%DeltaL) .and. allocated(u(k)%DeltaLdot))) then
+        call SetErrStat(ErrID_Fatal, "CableDyn: the deck has CONTROL rows, but u%DeltaL is not allocated", &
+                        ErrStat, ErrMsg, "MD_UpdateStates")
+        return
+      end if
+      if (size(u(k)%DeltaL) < n_control .or. size(u(k)%DeltaLdot) < n_control) then
+        call SetErrStat(ErrID_Fatal, "CableDyn: the deck's CONTROL rows use " // trim(Num2LStr(n_control)) // &
+                        " channel(s), but u%DeltaL carries " // trim(Num2LStr(size(u(k)%DeltaL))), &
+                        ErrStat, ErrMsg, "MD_UpdateStates")
+        return
+      end if
+      delta_l(:, k) = real(u(k)%DeltaL(1:n_control), c_double)
+      delta_l_dot(:, k) = real(u(k)%DeltaLdot(1:n_control), c_double)
+    end do
     call unpack_words(x%states, bytes)
-    call cd_md_update_states(cores(slot), t, int(n), motions, real(t_array, c_double), bytes, status, message)
+    call cd_md_update_states(cores(slot), t, int(n), motions, real(t_array, c_double), bytes, status, message, &
+                             delta_l, delta_l_dot)
     if (status /= CD_MD_OK) call SetErrStat(status, message, ErrStat, ErrMsg, "MD_UpdateStates")
     if (status >= CD_MD_SEVERE) return
     call pack_words(bytes, x%states)

@@ -6,9 +6,11 @@
 !>
 !> - cd_md_init: the deck with the host's g, rhoW, WtrDepth, PtfmInit and TMax; the CableDyn
 !>   step (the largest multiple of the glue DT not above the deck's dtM, 0.1 s by default).
-!> - cd_md_update_states(t, n, inputs, times, state): the state from t to t + DT. At a CableDyn
-!>   commit the model steps from the committed state with the inputs interpolated in time to
-!>   the commit (InterpOrder 1 and 2); between commits nothing moves and the loads are held.
+!> - cd_md_update_states(t, n, inputs, times, state[, delta_l, delta_l_dot]): the state from t
+!>   to t + DT. At a CableDyn commit the model steps from the committed state with the inputs
+!>   interpolated in time to the commit (InterpOrder 1 and 2), the CONTROL channels' commands
+!>   (ServoDyn's CableDeltaL / CableDeltaLdot) with them; between commits nothing moves and the
+!>   loads are held.
 !> - cd_md_calc_output(t, u, state): force and moment on the platform about the interface node,
 !>   a function of (t, u, state) only.
 !> - cd_md_jacobian_input: dY/du (6 x 18) from the library's analytic load derivatives.
@@ -45,6 +47,8 @@ module cabledyn_md_core
     type(c_ptr) :: handle = c_null_ptr
     integer(c_int64_t) :: token = 0 ! this process's registry token for handle (0: none)
     integer :: n_dof = 0, n_sub = 0, n_commits = 0
+    integer :: n_control = 0 ! CONTROL channels (the highest ChannelID; 0: none)
+    logical, allocatable :: control_requested(:) ! (n_control): a CONTROL row assigns the channel
     real(dp) :: dt_glue = 0, dt_cd = 0, t_start = 0
     integer, allocatable :: driven_block(:) ! coupled-vector blocks the platform carries
     real(dp), allocatable :: arm(:, :) ! (3, n driven): those points in platform axes (m)
@@ -63,6 +67,7 @@ module cabledyn_md_core
   public :: cd_md_init, cd_md_update_states, cd_md_calc_output, cd_md_jacobian_input, cd_md_end
   public :: cd_md_committed_step, cd_md_state_to_values, cd_md_values_to_state
   public :: cd_md_channel_count, cd_md_channel_info, cd_md_channel_values
+  public :: cd_md_control_count
 
   ! The handles this process created, with their tokens: a core restored from a checkpoint file
   ! carries a handle value from another process, which must never be used.
@@ -126,6 +131,7 @@ contains
     if (len(err_msg) > 0) return
     call map_coupled_points(core, deck, err_msg)
     if (len(err_msg) > 0) return
+    call list_control_channels(core, deck)
     call pack_state(core, 0, core%initial_pose, state, err_msg)
     if (len(err_msg) > 0) return
     err_stat = CD_MD_OK
@@ -134,8 +140,11 @@ contains
   end subroutine
 
   !> OpenFAST's UpdateStates for glue step n (t = t_start + n DT): advances state from t to
-  !> t + DT. inputs(k) is the interface motion at times(k) (InterpOrder + 1 of them).
-  subroutine cd_md_update_states(core, t, n, inputs, times, state, err_stat, err_msg)
+  !> t + DT. inputs(k) is the interface motion at times(k) (InterpOrder + 1 of them);
+  !> delta_l(:, k) and delta_l_dot(:, k) the CONTROL channels' commands at times(k) (m, m/s;
+  !> channel c in row c, rows past cd_md_control_count ignored), interpolated to the commit as
+  !> the motion is. Without them a deck with CONTROL rows holds its last commands.
+  subroutine cd_md_update_states(core, t, n, inputs, times, state, err_stat, err_msg, delta_l, delta_l_dot)
     type(cd_md_core), intent(inout) :: core
     real(dp), intent(in) :: t
     integer, intent(in) :: n
@@ -144,10 +153,11 @@ contains
     integer(c_int8_t), allocatable, intent(inout) :: state(:)
     integer, intent(out) :: err_stat
     character(len=:), allocatable, intent(out) :: err_msg
+    real(dp), intent(in), optional :: delta_l(:, :), delta_l_dot(:, :)
     type(cd_md_motion) :: target
     type(cd_md_pose_record) :: committed
-    real(dp) :: t_target
-    real(dp), allocatable :: q(:), v(:), a(:)
+    real(dp) :: t_target, weights(size(times))
+    real(dp), allocatable :: q(:), v(:), a(:), command(:), command_rate(:)
     logical(c_bool) :: converged, stalled
     integer(c_int) :: status, n_iter
     logical :: ok
@@ -190,8 +200,34 @@ contains
       err_msg = "CableDyn UpdateStates: the inputs need 1 to 3 distinct times, one motion each"
       return
     end if
+    if (present(delta_l) .neqv. present(delta_l_dot)) then
+      err_msg = "CableDyn UpdateStates: DeltaL and DeltaLdot come together"
+      return
+    end if
+    if (present(delta_l) .and. core%n_control > 0) then
+      if (size(delta_l, 1) < core%n_control .or. size(delta_l_dot, 1) < core%n_control .or. &
+          size(delta_l, 2) /= size(times) .or. size(delta_l_dot, 2) /= size(times)) then
+        err_msg = "CableDyn UpdateStates: the deck's CONTROL rows use " // int_text(core%n_control) // &
+            " channel(s), but the inputs carry " // int_text(size(delta_l, 1)) // " DeltaL and " // &
+            int_text(size(delta_l_dot, 1)) // " DeltaLdot value(s) at " // int_text(size(delta_l, 2)) // &
+            " time(s) for " // int_text(size(times)) // " input time(s)"
+        return
+      end if
+      ! The motion's Lagrange weights: at an input time exactly that input's commands.
+      call lagrange_weights(times, t_target, weights, ok)
+      command = matmul(delta_l(1:core%n_control, :), weights)
+      command_rate = matmul(delta_l_dot(1:core%n_control, :), weights)
+    end if
     call attach(core, state, err_msg)
     if (len(err_msg) > 0) return
+    if (allocated(command)) then
+      call CableDyn_SetLineControl(core%handle, int(core%n_control, c_int), command, command_rate, status)
+      if (status /= CD_C_OK) then
+        err_msg = "CableDyn UpdateStates: ServoDyn's cable control at t = " // real_text(t_target) // " s: " // &
+            cabledyn_last_error(core%handle)
+        return
+      end if
+    end if
     allocate(q(core%n_dof), v(core%n_dof), a(core%n_dof))
     call coupled_motion(core, target, q, v, a)
     call CableDyn_Step(core%handle, core%dt_cd, q, v, a, core%n_dof, converged, stalled, n_iter, status)
@@ -241,6 +277,12 @@ contains
     call platform_loads(core, rot, loads, force, moment)
     err_stat = CD_MD_OK
   end subroutine
+
+  !> The deck's CONTROL channels (OpenFAST's DeltaL / DeltaLdot arrays): the highest ChannelID.
+  integer function cd_md_control_count(core)
+    type(cd_md_core), intent(in) :: core
+    cd_md_control_count = core%n_control
+  end function
 
   !> The deck's OUTPUTS channels (OpenFAST's WriteOutput): how many.
   integer function cd_md_channel_count(core)
@@ -544,7 +586,7 @@ contains
   subroutine build_model(core, err_msg)
     type(cd_md_core), intent(inout) :: core
     character(len=:), allocatable, intent(out) :: err_msg
-    integer(c_int) :: status
+    integer(c_int) :: status, n_control
     call cd_md_write_text(core%run_deck, core%run_deck_text, err_msg)
     if (len(err_msg) > 0) return
     call CableDyn_Create(core%handle, status)
@@ -557,7 +599,24 @@ contains
       return
     end if
     core%n_dof = CableDyn_NCoupledDOF(core%handle, status)
+    call CableDyn_NControlChannels(core%handle, n_control, status)
+    core%n_control = 0
+    if (status == CD_C_OK) core%n_control = n_control
     call register(core)
+  end subroutine
+
+  !> Which CONTROL channels a row assigns (MoorDyn-F's CableCChanRqst): the channel ids of the
+  !> deck's CONTROL rows, up to the library's channel count.
+  subroutine list_control_channels(core, deck)
+    type(cd_md_core), intent(inout) :: core
+    type(cd_md_deck_info), intent(in) :: deck
+    integer :: k
+    allocate(core%control_requested(core%n_control))
+    core%control_requested = .false.
+    do k = 1, size(deck%control_ids)
+      if (deck%control_ids(k) >= 1 .and. deck%control_ids(k) <= core%n_control) &
+          core%control_requested(deck%control_ids(k)) = .true.
+    end do
   end subroutine
 
   !> The coupled-vector blocks of the deck's attached points (POINTS order), which of them the

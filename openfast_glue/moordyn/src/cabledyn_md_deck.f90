@@ -35,6 +35,7 @@ module cabledyn_md_deck
     real(dp) :: dtm = 0
     logical :: has_bathymetry = .false.
     integer :: options_end = 0 ! last line of the OPTIONS section (0: none)
+    integer, allocatable :: control_ids(:) ! ChannelID of each CONTROL row (ServoDyn's channels)
   end type
 
   public :: cd_md_read_deck, cd_md_run_copy, cd_md_choose_step, cd_md_write_text, cd_md_delete_file
@@ -48,7 +49,7 @@ contains
     character(len=:), allocatable, intent(out) :: err_msg
     character(len=:), allocatable :: section, record
     character(len=256) :: token1, token2
-    integer :: k, n_tok, io
+    integer :: k, n_tok, io, channel
     character(len=256) :: tokens(6)
     logical :: numeric
 
@@ -56,7 +57,7 @@ contains
     deck%path = path
     call read_lines(path, deck%lines, err_msg)
     if (len(err_msg) > 0) return
-    allocate(deck%points(0))
+    allocate(deck%points(0), deck%control_ids(0))
     section = ""
     do k = 1, size(deck%lines)
       record = strip_comment(deck%lines(k)%text)
@@ -92,6 +93,12 @@ contains
         end if
         call add_point(deck, k, tokens, err_msg)
         if (len(err_msg) > 0) return
+      case ("CONTROL")
+        ! ChannelID Line(s); the library validates the rows, the adapter only lists the channels
+        ! it asks ServoDyn for (InitOut%CableCChanRqst).
+        if (.not. is_number(tokens(1))) cycle
+        read (tokens(1), *, iostat=io) channel
+        if (io == 0) deck%control_ids = [deck%control_ids, channel]
       end select
     end do
   end subroutine

@@ -45,6 +45,12 @@ if(CABLEDYN_BUILD_TESTS)
   target_link_libraries(md_core_control_test PRIVATE cabledyn_md_core)
   target_compile_options(md_core_control_test PRIVATE -std=f2008 -Wall -Werror
     -Wno-uninitialized -Wno-maybe-uninitialized)
+  # The host's fluid at the line nodes (OpenFAST's SeaState) through the adapter core.
+  add_executable(md_core_fluid_test
+    "${PROJECT_SOURCE_DIR}/tests/integration/openfast_glue/md_core_fluid_test.f90")
+  target_link_libraries(md_core_fluid_test PRIVATE cabledyn_md_core)
+  target_compile_options(md_core_fluid_test PRIVATE -std=f2008 -Wall -Werror
+    -Wno-uninitialized -Wno-maybe-uninitialized)
 endif()
 
 install(FILES cabledyn_capi.f90 DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/cabledyn")

@@ -51,6 +51,13 @@ if(TARGET md_core_control_test)
   set_tests_properties(openfast_glue.servodyn_cable_control_matches_the_control_file_route PROPERTIES
     LABELS integration)
 endif()
+if(TARGET md_core_fluid_test)
+  set(md_fluid_scratch "${CMAKE_CURRENT_BINARY_DIR}/md_core_fluid")
+  file(MAKE_DIRECTORY "${md_fluid_scratch}")
+  add_test(NAME openfast_glue.host_fluid_at_the_line_nodes
+    COMMAND md_core_fluid_test "${md_fluid_scratch}")
+  set_tests_properties(openfast_glue.host_fluid_at_the_line_nodes PROPERTIES LABELS integration)
+endif()
 
 add_test(NAME driver.version COMMAND cabledyn_driver --version)
 set_tests_properties(driver.version PROPERTIES PASS_REGULAR_EXPRESSION "CableDyn  v${PROJECT_VERSION}")

@@ -8,6 +8,7 @@
 module MoorDyn
   use MoorDyn_Types
   use NWTC_Library
+  use SeaSt_WaveField, only: WaveField_GetNodeWaveKin
   use, intrinsic :: iso_c_binding, only: c_int8_t, c_int64_t, c_double
   use cabledyn_md_kinematics, only: cd_md_motion
   use cabledyn_md_core
@@ -25,6 +26,13 @@ module MoorDyn
   type(cd_md_core), allocatable, save :: cores(:)
   integer(IntKi), allocatable, save :: origin_session(:), origin_slot(:)
   integer(IntKi), save :: this_session = 0
+
+  ! The SeaState field the sampler reads during one core call (the core calls it back; an
+  ! internal procedure holding p and m would need an executable-stack trampoline). Per thread:
+  ! FAST.Farm steps turbines in parallel.
+  type(SeaSt_WaveFieldType), pointer, save :: sampling_field => null()
+  type(GridInterp_MiscVarType), save :: sampling_workspace
+  !$omp threadprivate(sampling_field, sampling_workspace)
 
 contains
 
@@ -70,12 +78,23 @@ contains
     host%t_max = InitInp%Tmax
     host%dt_glue = DTcoupling
     host%t_start = 0
-    call cd_md_init(core, trim(InitInp%FileName), host, bytes, status, message)
+    ! SeaState's waves or current drive the line nodes' hydrodynamics (the original's default
+    ! fluid source): sampled at the nodes the library publishes, every CableDyn step.
+    host%node_fluid = sea_has_fluid(InitInp%WaveField)
+    if (host%node_fluid) p%WaveField => InitInp%WaveField
+    sampling_field => p%WaveField
+    sampling_workspace = m%WaveField_m
+    call cd_md_init(core, trim(InitInp%FileName), host, bytes, status, message, sample_sea_state)
+    m%WaveField_m = sampling_workspace
+    sampling_field => null()
     if (status >= CD_MD_SEVERE) then
       call SetErrStat(ErrID_Fatal, message, ErrStat, ErrMsg, "MD_Init")
       return
     end if
     call WrScr(" " // message)
+    if (host%node_fluid) call WrScr(" CableDyn: SeaState wave/current kinematics drive the mooring hydro (" // &
+        trim(Num2LStr(cd_md_fluid_node_count(core))) // " sampling nodes, refreshed every mooring step).")
+    p%NodeFluid = host%node_fluid
     if (status == CD_MD_WARN) call SetErrStat(ErrID_Warn, message, ErrStat, ErrMsg, "MD_Init")
 
     call keep_core(core, p)
@@ -177,8 +196,17 @@ contains
       delta_l_dot(:, k) = real(u(k)%DeltaLdot(1:n_control), c_double)
     end do
     call unpack_words(x%states, bytes)
-    call cd_md_update_states(cores(slot), t, int(n), motions, real(t_array, c_double), bytes, status, message, &
-                             delta_l, delta_l_dot)
+    if (p%NodeFluid) then
+      sampling_field => p%WaveField
+      sampling_workspace = m%WaveField_m
+      call cd_md_update_states(cores(slot), t, int(n), motions, real(t_array, c_double), bytes, status, message, &
+                               delta_l, delta_l_dot, sample_sea_state)
+      m%WaveField_m = sampling_workspace
+      sampling_field => null()
+    else
+      call cd_md_update_states(cores(slot), t, int(n), motions, real(t_array, c_double), bytes, status, message, &
+                               delta_l, delta_l_dot)
+    end if
     if (status /= CD_MD_OK) call SetErrStat(status, message, ErrStat, ErrMsg, "MD_UpdateStates")
     if (status >= CD_MD_SEVERE) return
     call pack_words(bytes, x%states)
@@ -406,6 +434,64 @@ contains
 
   ! ---- internals ------------------------------------------------------------------------------
 
+  !> Does SeaState carry waves or a current (the original samples its field then)?
+  logical function sea_has_fluid(field)
+    type(SeaSt_WaveFieldType), pointer, intent(in) :: field
+    sea_has_fluid = .false.
+    if (.not. associated(field)) return
+    sea_has_fluid = field%WaveMod /= WaveMod_None .or. field%Current_InitInput%CurrMod /= 0 .or. field%hasCurrField
+  end function
+
+  !> The core's sampler: SeaState's field of this core call (sampling_field).
+  subroutine sample_sea_state(t, xyz, velocity, acceleration, waterline_z, err_stat, err_msg)
+    real(c_double), intent(in) :: t, xyz(:, :)
+    real(c_double), intent(out) :: velocity(:, :), acceleration(:, :), waterline_z(:)
+    integer, intent(out) :: err_stat
+    character(len=:), allocatable, intent(out) :: err_msg
+    call sample_wave_field(sampling_field, sampling_workspace, t, xyz, velocity, acceleration, waterline_z, &
+                           err_stat, err_msg)
+  end subroutine
+
+  !> SeaState's wave field at the nodes xyz(:, k) at time t, as MoorDyn-F samples it
+  !> (WaveField_GetNodeWaveKin with the node forced into the water and the dynamic current):
+  !> velocity, acceleration and the free-surface elevation above each node.
+  subroutine sample_wave_field(field, field_m, t, xyz, velocity, acceleration, waterline_z, err_stat, err_msg)
+    type(SeaSt_WaveFieldType), pointer, intent(in) :: field
+    type(GridInterp_MiscVarType), intent(inout) :: field_m
+    real(c_double), intent(in) :: t, xyz(:, :)
+    real(c_double), intent(out) :: velocity(:, :), acceleration(:, :), waterline_z(:)
+    integer, intent(out) :: err_stat
+    character(len=:), allocatable, intent(out) :: err_msg
+    real(ReKi) :: position(3)
+    real(SiKi) :: elev1, elev2, elev, dyn_p, fv(3), fa(3), famcf(3)
+    integer(IntKi) :: in_water, ErrStat2
+    character(ErrMsgLen) :: ErrMsg2
+    integer :: k
+    err_stat = ErrID_None
+    err_msg = ""
+    velocity = 0
+    acceleration = 0
+    waterline_z = 0
+    if (.not. associated(field)) then
+      err_stat = ErrID_Fatal
+      err_msg = "SeaState's wave field is not associated (restart without SeaState?)"
+      return
+    end if
+    do k = 1, size(xyz, 2)
+      position = real(xyz(:, k), ReKi)
+      call WaveField_GetNodeWaveKin(field, field_m, real(t, DbKi), position, .true., .true., in_water, elev1, elev2, &
+                                    elev, dyn_p, fv, fa, famcf, ErrStat2, ErrMsg2)
+      if (ErrStat2 >= AbortErrLev) then
+        err_stat = ErrStat2
+        err_msg = trim(ErrMsg2)
+        return
+      end if
+      velocity(:, k) = real(fv, c_double)
+      acceleration(:, k) = real(fa, c_double)
+      waterline_z(k) = real(elev, c_double)
+    end do
+  end subroutine
+
   !> The interface node's motion from a CoupledKinematics mesh node (Orientation is OpenFAST's
   !> global-to-local DCM: the rotation is its transpose).
   function interface_motion(mesh) result(motion)
@@ -499,6 +585,8 @@ contains
       core%run_deck_text(k:k) = achar(p%RunDeckText(k))
     end do
     core%step_note = ""
+    core%node_fluid = p%NodeFluid
+    core%fluid_level = p%FluidLevel
     ! token 0: the first call rebuilds the library handle from the run deck.
     cores = [cores, core]
     origin_session = [origin_session, p%Session]
@@ -532,6 +620,7 @@ contains
     p%DTglue = core%dt_glue
     p%DTcd = core%dt_cd
     p%Tstart = core%t_start
+    p%FluidLevel = core%fluid_level
     p%DrivenBlock = core%driven_block
     p%Arm = core%arm
     p%QRest = core%q_rest

@@ -33,14 +33,16 @@ module cabledyn_md_core
   !> Status values, those of OpenFAST's NWTC library (ErrID_None ... ErrID_Fatal).
   integer, parameter, public :: CD_MD_OK = 0, CD_MD_INFO = 1, CD_MD_WARN = 2, CD_MD_SEVERE = 3, &
                                 CD_MD_FATAL = 4
-  !> Bytes of the adapter's header in front of the library's checkpoint record.
-  integer, parameter, public :: CD_MD_HEADER_BYTES = 120
+  !> Bytes of the adapter's header in front of the library's checkpoint record (then the host's
+  !> node fluid samples the last step held, which the record does not carry).
+  integer, parameter, public :: CD_MD_HEADER_BYTES = 128
 
   !> What the host owns (OpenFAST's MD_InitInputType values).
   type, public :: cd_md_host
     real(dp) :: g = 9.80665_dp, rho_w = 1025, water_depth = 0
     real(dp) :: platform_init(6) = 0 ! PtfmInit: surge, sway, heave (m), roll, pitch, yaw (rad)
     real(dp) :: t_max = 0, dt_glue = 0, t_start = 0
+    logical :: node_fluid = .false. ! the host samples its wave/current field at the line nodes
   end type
 
   type, public :: cd_md_core
@@ -48,6 +50,10 @@ module cabledyn_md_core
     integer(c_int64_t) :: token = 0 ! this process's registry token for handle (0: none)
     integer :: n_dof = 0, n_sub = 0, n_commits = 0
     integer :: n_control = 0 ! CONTROL channels (the highest ChannelID; 0: none)
+    logical :: node_fluid = .false. ! host-sampled fluid at the line nodes (a sampler every step)
+    integer :: n_fluid_nodes = 0
+    real(dp) :: fluid_level = 1 ! when in a step the fluid is sampled: t + fluid_level dt
+    real(dp), allocatable :: fluid_samples(:) ! (7 n): velocity, acceleration (3 n each), waterline
     logical, allocatable :: control_requested(:) ! (n_control): a CONTROL row assigns the channel
     real(dp) :: dt_glue = 0, dt_cd = 0, t_start = 0
     integer, allocatable :: driven_block(:) ! coupled-vector blocks the platform carries
@@ -67,7 +73,21 @@ module cabledyn_md_core
   public :: cd_md_init, cd_md_update_states, cd_md_calc_output, cd_md_jacobian_input, cd_md_end
   public :: cd_md_committed_step, cd_md_state_to_values, cd_md_values_to_state
   public :: cd_md_channel_count, cd_md_channel_info, cd_md_channel_values
-  public :: cd_md_control_count
+  public :: cd_md_control_count, cd_md_fluid_node_count
+
+  !> The host's fluid at points xyz(:, k) (global, m) at time t (s): velocity and acceleration
+  !> (m/s, m/s^2) and the free-surface height z above each point's x, y (m). err_stat one of
+  !> CD_MD_*; from CD_MD_SEVERE on the step stops with err_msg.
+  abstract interface
+    subroutine cd_md_fluid_sampler(t, xyz, velocity, acceleration, waterline_z, err_stat, err_msg)
+      import :: dp
+      real(dp), intent(in) :: t, xyz(:, :)
+      real(dp), intent(out) :: velocity(:, :), acceleration(:, :), waterline_z(:)
+      integer, intent(out) :: err_stat
+      character(len=:), allocatable, intent(out) :: err_msg
+    end subroutine
+  end interface
+  public :: cd_md_fluid_sampler
 
   ! The handles this process created, with their tokens: a core restored from a checkpoint file
   ! carries a handle value from another process, which must never be used.
@@ -80,13 +100,14 @@ contains
   !> Reads the deck, applies the host's values, solves the statics with the platform at
   !> PtfmInit and writes the initial state. err_stat CD_MD_WARN carries the step note when the
   !> deck's dtM was changed.
-  subroutine cd_md_init(core, deck_path, host, state, err_stat, err_msg)
+  subroutine cd_md_init(core, deck_path, host, state, err_stat, err_msg, sampler)
     type(cd_md_core), intent(out) :: core
     character(len=*), intent(in) :: deck_path
     type(cd_md_host), intent(in) :: host
     integer(c_int8_t), allocatable, intent(out) :: state(:)
     integer, intent(out) :: err_stat
     character(len=:), allocatable, intent(out) :: err_msg
+    procedure(cd_md_fluid_sampler), optional :: sampler
     type(cd_md_deck_info) :: deck
     logical :: warn, ok
     integer :: n_glue, clock
@@ -100,6 +121,21 @@ contains
     end if
     call cd_md_read_deck(deck_path, deck, err_msg)
     if (len(err_msg) > 0) return
+    core%node_fluid = host%node_fluid
+    ! The step evaluates its loads at the generalised-alpha force level t + (1 - alpha_f) dt,
+    ! alpha_f = rhoInf / (1 + rhoInf): the held samples are closest to the field there
+    ! (docs/capi.md, "Host-sampled fluid at the nodes").
+    core%fluid_level = 1 - deck%rho_inf / (1 + deck%rho_inf)
+    if (core%node_fluid .and. deck%own_fluid_line > 0) then
+      err_msg = "CableDyn: " // deck_path // ":" // int_text(deck%own_fluid_line) // " gives the deck its own " // &
+          deck%own_fluid_key // ", but SeaState's waves/current already drive the mooring's hydrodynamics " // &
+          "(sampled at the line nodes); remove the row or SeaState's waves and current (docs/openfast.md)"
+      return
+    end if
+    if (core%node_fluid .and. .not. present(sampler)) then
+      err_msg = "CableDyn Init: the host samples the fluid at the line nodes but gave no sampler"
+      return
+    end if
     call cd_md_choose_step(host%dt_glue, deck%has_dtm, deck%dtm, core%n_sub, core%dt_cd, &
                            core%step_note, warn, ok)
     if (.not. ok) then
@@ -132,6 +168,11 @@ contains
     call map_coupled_points(core, deck, err_msg)
     if (len(err_msg) > 0) return
     call list_control_channels(core, deck)
+    if (core%node_fluid) then
+      ! The initial state carries the host's fluid at t_start: its outputs see it.
+      call refresh_fluid(core, core%t_start, sampler, err_msg)
+      if (len(err_msg) > 0) return
+    end if
     call pack_state(core, 0, core%initial_pose, state, err_msg)
     if (len(err_msg) > 0) return
     err_stat = CD_MD_OK
@@ -144,7 +185,7 @@ contains
   !> delta_l(:, k) and delta_l_dot(:, k) the CONTROL channels' commands at times(k) (m, m/s;
   !> channel c in row c, rows past cd_md_control_count ignored), interpolated to the commit as
   !> the motion is. Without them a deck with CONTROL rows holds its last commands.
-  subroutine cd_md_update_states(core, t, n, inputs, times, state, err_stat, err_msg, delta_l, delta_l_dot)
+  subroutine cd_md_update_states(core, t, n, inputs, times, state, err_stat, err_msg, delta_l, delta_l_dot, sampler)
     type(cd_md_core), intent(inout) :: core
     real(dp), intent(in) :: t
     integer, intent(in) :: n
@@ -154,6 +195,7 @@ contains
     integer, intent(out) :: err_stat
     character(len=:), allocatable, intent(out) :: err_msg
     real(dp), intent(in), optional :: delta_l(:, :), delta_l_dot(:, :)
+    procedure(cd_md_fluid_sampler), optional :: sampler
     type(cd_md_motion) :: target
     type(cd_md_pose_record) :: committed
     real(dp) :: t_target, weights(size(times))
@@ -218,8 +260,17 @@ contains
       command = matmul(delta_l(1:core%n_control, :), weights)
       command_rate = matmul(delta_l_dot(1:core%n_control, :), weights)
     end if
+    if (core%node_fluid .and. .not. present(sampler)) then
+      err_msg = "CableDyn UpdateStates: the model takes the host's fluid at its line nodes, but no sampler was given"
+      return
+    end if
     call attach(core, state, err_msg)
     if (len(err_msg) > 0) return
+    if (core%node_fluid) then
+      ! The fluid at the committed node positions at the step's force level, held over it.
+      call refresh_fluid(core, t_target - core%dt_cd + core%fluid_level * core%dt_cd, sampler, err_msg)
+      if (len(err_msg) > 0) return
+    end if
     if (allocated(command)) then
       call CableDyn_SetLineControl(core%handle, int(core%n_control, c_int), command, command_rate, status)
       if (status /= CD_C_OK) then
@@ -282,6 +333,12 @@ contains
   integer function cd_md_control_count(core)
     type(cd_md_core), intent(in) :: core
     cd_md_control_count = core%n_control
+  end function
+
+  !> Line nodes at which the host samples its fluid (0 unless the host said it samples them).
+  integer function cd_md_fluid_node_count(core)
+    type(cd_md_core), intent(in) :: core
+    cd_md_fluid_node_count = core%n_fluid_nodes
   end function
 
   !> The deck's OUTPUTS channels (OpenFAST's WriteOutput): how many.
@@ -489,8 +546,9 @@ contains
     end do
     n = size(all_bytes)
     if (n >= CD_MD_HEADER_BYTES) &
-        n = int(max(0_c_int64_t, min(int(n, c_int64_t), &
-                CD_MD_HEADER_BYTES + transfer(all_bytes(113:120), 1_c_int64_t))))
+        n = int(max(0_c_int64_t, min(int(n, c_int64_t), CD_MD_HEADER_BYTES + &
+                max(0_c_int64_t, transfer(all_bytes(113:120), 1_c_int64_t)) + &
+                max(0_c_int64_t, transfer(all_bytes(121:128), 1_c_int64_t)))))
     allocate(state(n))
     state = all_bytes(1:n)
   end subroutine
@@ -586,7 +644,7 @@ contains
   subroutine build_model(core, err_msg)
     type(cd_md_core), intent(inout) :: core
     character(len=:), allocatable, intent(out) :: err_msg
-    integer(c_int) :: status, n_control
+    integer(c_int) :: status, n_control, n_fluid
     call cd_md_write_text(core%run_deck, core%run_deck_text, err_msg)
     if (len(err_msg) > 0) return
     call CableDyn_Create(core%handle, status)
@@ -602,7 +660,65 @@ contains
     call CableDyn_NControlChannels(core%handle, n_control, status)
     core%n_control = 0
     if (status == CD_C_OK) core%n_control = n_control
+    core%n_fluid_nodes = 0
+    if (core%node_fluid) then
+      ! The host's field replaces the deck's fluid at the line nodes (docs/capi.md).
+      call CableDyn_EnableNodeFluidFields(core%handle, n_fluid, status)
+      if (status /= CD_C_OK) then
+        err_msg = "CableDyn Init: the line nodes cannot take the host's fluid: " // cabledyn_last_error(core%handle)
+        call CableDyn_Close(core%handle, status)
+        return
+      end if
+      core%n_fluid_nodes = n_fluid
+    end if
     call register(core)
+  end subroutine
+
+  !> Samples the host's fluid at the line nodes the library publishes (the restored state's)
+  !> at time t and hands it to the library, which holds it over the next step.
+  subroutine refresh_fluid(core, t, sampler, err_msg)
+    type(cd_md_core), intent(inout) :: core
+    real(dp), intent(in) :: t
+    procedure(cd_md_fluid_sampler) :: sampler
+    character(len=:), allocatable, intent(out) :: err_msg
+    real(dp), allocatable :: xyz(:, :), velocity(:, :), acceleration(:, :), waterline_z(:)
+    integer(c_int) :: status
+    integer :: n, sample_stat
+    character(len=:), allocatable :: sample_msg
+    err_msg = ""
+    n = core%n_fluid_nodes
+    allocate(xyz(3, n), velocity(3, n), acceleration(3, n), waterline_z(n))
+    call CableDyn_GetFluidNodeCoordinates(core%handle, xyz, int(n, c_int), status)
+    if (status /= CD_C_OK) then
+      err_msg = "CableDyn: the fluid sampling nodes: " // cabledyn_last_error(core%handle)
+      return
+    end if
+    call sampler(t, xyz, velocity, acceleration, waterline_z, sample_stat, sample_msg)
+    if (sample_stat >= CD_MD_SEVERE) then
+      err_msg = "CableDyn: sampling the host's fluid at t = " // real_text(t) // " s: " // sample_msg
+      return
+    end if
+    call send_fluid(core, [reshape(velocity, [3 * n]), reshape(acceleration, [3 * n]), waterline_z], err_msg)
+    if (len(err_msg) > 0) err_msg = "CableDyn: the host's fluid at t = " // real_text(t) // " s: " // err_msg
+  end subroutine
+
+  !> Hands samples (velocity, acceleration, waterline as in fluid_samples) to the library and
+  !> keeps them for the state bytes.
+  subroutine send_fluid(core, samples, err_msg)
+    type(cd_md_core), intent(inout) :: core
+    real(dp), intent(in) :: samples(:)
+    character(len=:), allocatable, intent(out) :: err_msg
+    integer(c_int) :: status
+    integer :: n
+    err_msg = ""
+    n = core%n_fluid_nodes
+    call CableDyn_UpdateNodeFluidFields(core%handle, samples(1:3 * n), samples(3 * n + 1:6 * n), &
+                                        samples(6 * n + 1:7 * n), int(n, c_int), status)
+    if (status /= CD_C_OK) then
+      err_msg = cabledyn_last_error(core%handle)
+      return
+    end if
+    core%fluid_samples = samples
   end subroutine
 
   !> Which CONTROL channels a row assigns (MoorDyn-F's CableCChanRqst): the channel ids of the
@@ -682,6 +798,7 @@ contains
     integer(c_int8_t), allocatable, intent(in) :: state(:)
     character(len=:), allocatable, intent(out) :: err_msg
     integer(c_int) :: status, n_dof
+    integer(c_int64_t) :: n_record
     err_msg = ""
     if (.not. owns(core)) then
       n_dof = core%n_dof
@@ -694,20 +811,36 @@ contains
         return
       end if
     end if
-    call CableDyn_Restore(core%handle, state(CD_MD_HEADER_BYTES + 1:), &
-                          int(size(state) - CD_MD_HEADER_BYTES, c_int64_t), status)
-    if (status /= CD_C_OK) err_msg = "CableDyn: the state cannot be restored: " // cabledyn_last_error(core%handle)
+    n_record = transfer(state(113:120), 1_c_int64_t)
+    call CableDyn_Restore(core%handle, state(CD_MD_HEADER_BYTES + 1:CD_MD_HEADER_BYTES + n_record), n_record, status)
+    if (status /= CD_C_OK) then
+      err_msg = "CableDyn: the state cannot be restored: " // cabledyn_last_error(core%handle)
+      return
+    end if
+    ! The library's record does not hold the host's node samples: the state's are re-sent, so
+    ! every evaluation of the state sees the fluid its step held.
+    if (core%node_fluid) then
+      if (size(state) - CD_MD_HEADER_BYTES - n_record /= 56 * core%n_fluid_nodes) then
+        err_msg = "CableDyn: the state carries " // int_text(int(size(state) - CD_MD_HEADER_BYTES - n_record)) // &
+            " bytes of node fluid samples for " // int_text(core%n_fluid_nodes) // " nodes"
+        return
+      end if
+      call send_fluid(core, transfer(state(CD_MD_HEADER_BYTES + n_record + 1:), [0.0_dp], 7 * core%n_fluid_nodes), &
+                      err_msg)
+      if (len(err_msg) > 0) err_msg = "CableDyn: the state's node fluid samples: " // err_msg
+    end if
   end subroutine
 
-  !> state = header (magic "CDOF", version 1, committed step, committed pose, record size) and
-  !> the library's checkpoint record, reusing state's storage when its size fits.
+  !> state = header (magic "CDOF", version 2, committed step, committed pose, record size, node
+  !> fluid bytes), the library's checkpoint record and the node fluid samples the library holds
+  !> (host-sampled fluid only), reusing state's storage when its size fits.
   subroutine pack_state(core, step, pose, state, err_msg)
     type(cd_md_core), intent(in) :: core
     integer, intent(in) :: step
     type(cd_md_motion), intent(in) :: pose
     integer(c_int8_t), allocatable, intent(inout) :: state(:)
     character(len=:), allocatable, intent(out) :: err_msg
-    integer(c_int64_t) :: n_bytes
+    integer(c_int64_t) :: n_bytes, n_fluid
     integer(c_int) :: status
     integer(c_int8_t) :: mold(1)
     err_msg = ""
@@ -716,18 +849,22 @@ contains
       err_msg = "CableDyn checkpoint: " // cabledyn_last_error(core%handle)
       return
     end if
+    n_fluid = 0
+    if (core%node_fluid) n_fluid = 8 * size(core%fluid_samples)
     if (allocated(state)) then
-      if (size(state, kind=c_int64_t) /= n_bytes + CD_MD_HEADER_BYTES) deallocate(state)
+      if (size(state, kind=c_int64_t) /= CD_MD_HEADER_BYTES + n_bytes + n_fluid) deallocate(state)
     end if
-    if (.not. allocated(state)) allocate(state(n_bytes + CD_MD_HEADER_BYTES))
+    if (.not. allocated(state)) allocate(state(CD_MD_HEADER_BYTES + n_bytes + n_fluid))
     state(1:4) = transfer("CDOF", mold, 4)
-    state(5:8) = transfer(1_c_int, mold, 4)
+    state(5:8) = transfer(2_c_int, mold, 4)
     state(9:16) = transfer(int(step, c_int64_t), mold, 8)
     state(17:40) = transfer(pose%r, mold, 24)
     state(41:112) = transfer(pose%rot, mold, 72)
     state(113:120) = transfer(n_bytes, mold, 8)
-    call CableDyn_Checkpoint(core%handle, state(CD_MD_HEADER_BYTES + 1:), n_bytes, status)
+    state(121:128) = transfer(n_fluid, mold, 8)
+    call CableDyn_Checkpoint(core%handle, state(CD_MD_HEADER_BYTES + 1:CD_MD_HEADER_BYTES + n_bytes), n_bytes, status)
     if (status /= CD_C_OK) err_msg = "CableDyn checkpoint: " // cabledyn_last_error(core%handle)
+    if (n_fluid > 0) state(CD_MD_HEADER_BYTES + n_bytes + 1:) = transfer(core%fluid_samples, mold, int(n_fluid))
   end subroutine
 
   subroutine read_header(state, committed, err_msg)
@@ -739,8 +876,10 @@ contains
     committed%step = -1
     if (allocated(state)) then
       if (size(state) > CD_MD_HEADER_BYTES) then
-        if (all(state(1:4) == transfer("CDOF", mold, 4)) .and. transfer(state(5:8), 1_c_int) == 1 .and. &
-            transfer(state(113:120), 1_c_int64_t) == size(state, kind=c_int64_t) - CD_MD_HEADER_BYTES) then
+        if (all(state(1:4) == transfer("CDOF", mold, 4)) .and. transfer(state(5:8), 1_c_int) == 2 .and. &
+            transfer(state(113:120), 1_c_int64_t) >= 0 .and. transfer(state(121:128), 1_c_int64_t) >= 0 .and. &
+            transfer(state(113:120), 1_c_int64_t) + transfer(state(121:128), 1_c_int64_t) == &
+            size(state, kind=c_int64_t) - CD_MD_HEADER_BYTES) then
           committed%step = int(transfer(state(9:16), 1_c_int64_t))
           committed%r = transfer(state(17:40), committed%r)
           committed%rot = reshape(transfer(state(41:112), [0.0_dp], 9), [3, 3])
@@ -748,7 +887,7 @@ contains
         end if
       end if
     end if
-    err_msg = "CableDyn: the state array is not a CableDyn adapter state (header CDOF, version 1)"
+    err_msg = "CableDyn: the state array is not a CableDyn adapter state (header CDOF, version 2)"
   end subroutine
 
   logical function owns(core)

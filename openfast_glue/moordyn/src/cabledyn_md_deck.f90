@@ -34,8 +34,11 @@ module cabledyn_md_deck
     logical :: has_dtm = .false.
     real(dp) :: dtm = 0
     logical :: has_bathymetry = .false.
+    real(dp) :: rho_inf = 0.4_dp ! generalised-alpha rhoInf (docs/options.md; the library checks it)
     integer :: options_end = 0 ! last line of the OPTIONS section (0: none)
     integer, allocatable :: control_ids(:) ! ChannelID of each CONTROL row (ServoDyn's channels)
+    integer :: own_fluid_line = 0 ! an OPTIONS row giving the deck its own current or waves (0: none)
+    character(len=:), allocatable :: own_fluid_key
   end type
 
   public :: cd_md_read_deck, cd_md_run_copy, cd_md_choose_step, cd_md_write_text, cd_md_delete_file
@@ -50,8 +53,9 @@ contains
     character(len=:), allocatable :: section, record
     character(len=256) :: token1, token2
     integer :: k, n_tok, io, channel
-    character(len=256) :: tokens(6)
+    character(len=256) :: tokens(32)
     logical :: numeric
+    real(dp), allocatable :: dynamic_rho_inf
 
     err_msg = ""
     deck%path = path
@@ -73,6 +77,7 @@ contains
         if (n_tok < 2) cycle
         token1 = trim(tokens(1))
         token2 = lower(trim(tokens(2)))
+        call note_own_fluid(deck, k, tokens, n_tok)
         if (trim(token2) == "dtm" .or. trim(token2) == "dt") then
           read (token1, *, iostat=io) deck%dtm
           if (io /= 0 .or. .not. (deck%dtm > 0 .and. deck%dtm < huge(1.0_dp))) then
@@ -81,6 +86,11 @@ contains
             return
           end if
           deck%has_dtm = .true.
+        else if (token2 == "rhoinf" .or. token2 == "rho_inf") then
+          call read_rho_inf(token1)
+        else if (lower(trim(tokens(1))) == "dynamic_solver" .and. n_tok >= 6) then
+          ! keyword first; its optional sixth token overrides every rhoInf row
+          call read_rho_inf(tokens(6))
         else if (token2 == "bathymetryfile" .or. token2 == "seafloorfile") then
           deck%has_bathymetry = lower(token1) /= "0" .and. lower(token1) /= "none"
         end if
@@ -101,6 +111,19 @@ contains
         if (io == 0) deck%control_ids = [deck%control_ids, channel]
       end select
     end do
+    if (allocated(dynamic_rho_inf)) deck%rho_inf = dynamic_rho_inf
+  contains
+    subroutine read_rho_inf(text)
+      character(len=*), intent(in) :: text
+      real(dp) :: value
+      read (text, *, iostat=io) value
+      if (io /= 0) return ! the library names a bad value
+      if (lower(trim(tokens(1))) == "dynamic_solver") then
+        dynamic_rho_inf = value
+      else
+        deck%rho_inf = value
+      end if
+    end subroutine
   end subroutine
 
   !> The text of the run copy: the deck with the host's environment, the CableDyn step and a
@@ -244,6 +267,28 @@ contains
     end do
     close (unit)
     lines = lines(1:n)
+  end subroutine
+
+  !> Records the first OPTIONS row that gives the deck a fluid of its own (a current, waves, a
+  !> WaterKin file or MoorDyn's Currents table): with SeaState's field at the nodes it would
+  !> count twice. `none` and 0 are no fluid; WaterKin SEASTATE is SeaState's own.
+  subroutine note_own_fluid(deck, k, tokens, n_tok)
+    type(cd_md_deck_info), intent(inout) :: deck
+    integer, intent(in) :: k, n_tok
+    character(len=*), intent(in) :: tokens(:)
+    character(len=:), allocatable :: key, value
+    if (deck%own_fluid_line > 0 .or. n_tok < 2) return
+    value = trim(lower(tokens(1)))
+    key = trim(lower(tokens(min(n_tok, size(tokens)))))
+    if (key == "current" .or. key == "waves" .or. key == "wavetrain") then
+      if (value == "none") return
+    else
+      key = trim(lower(tokens(2)))
+      if (key /= "waterkin" .and. key /= "wavekin" .and. key /= "currents") return
+      if (value == "0" .or. value == "none" .or. value == "seastate") return
+    end if
+    deck%own_fluid_line = k
+    deck%own_fluid_key = trim(tokens(merge(2, n_tok, key == "waterkin" .or. key == "wavekin" .or. key == "currents")))
   end subroutine
 
   subroutine add_point(deck, k, tokens, err_msg)

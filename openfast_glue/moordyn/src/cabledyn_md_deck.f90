@@ -38,6 +38,7 @@ module cabledyn_md_deck
     integer :: options_end = 0 ! last line of the OPTIONS section (0: none)
     integer, allocatable :: control_ids(:) ! ChannelID of each CONTROL row (ServoDyn's channels)
     integer :: own_fluid_line = 0 ! an OPTIONS row giving the deck its own current or waves (0: none)
+    integer :: seastate_line = 0 ! MoorDyn-F's `SEASTATE WaterKin` row (0: none)
     character(len=:), allocatable :: own_fluid_key
   end type
 
@@ -148,6 +149,9 @@ contains
       if (point_row_index(deck, k) > 0) then
         row = point_row_index(deck, k)
         text = text // placed_point_row(deck%lines(k)%text, deck%points(row), pose) // newline
+      else if (k == deck%seastate_line) then
+        ! MoorDyn-F's choice of SeaState's field: the adapter samples it at the nodes itself.
+        text = text // "# " // deck%lines(k)%text // " (the OpenFAST adapter samples SeaState)" // newline
       else
         text = text // deck%lines(k)%text // newline
       end if
@@ -285,6 +289,7 @@ contains
     else
       key = trim(lower(tokens(2)))
       if (key /= "waterkin" .and. key /= "wavekin" .and. key /= "currents") return
+      if (value == "seastate" .and. key /= "currents") deck%seastate_line = k
       if (value == "0" .or. value == "none" .or. value == "seastate") return
     end if
     deck%own_fluid_line = k

@@ -89,13 +89,14 @@ program md_core_fluid_test
   ! alpha_f = rhoInf / (1 + rhoInf) (docs/capi.md, "Host-sampled fluid at the nodes").
   real(dp), parameter :: force_level = 1 - 0.4_dp / 1.4_dp
   character(len=1024) :: scratch
-  character(len=:), allocatable :: plain_deck, current_deck
+  character(len=:), allocatable :: plain_deck, current_deck, seastate_deck
   integer :: failures = 0
 
   if (command_argument_count() /= 1) stop 2
   call get_command_argument(1, scratch)
   plain_deck = trim(scratch) // "/plain.dat"
   current_deck = trim(scratch) // "/current.dat"
+  seastate_deck = trim(scratch) // "/seastate.dat"
   call write_decks()
 
   call test_sampling_and_direct_abi()
@@ -389,6 +390,12 @@ contains
     call cd_md_init(core, plain_deck, host_settings(1.0_dp), x, err_stat, err_msg)
     call check(err_stat == CD_MD_FATAL .and. index(err_msg, "no sampler") > 0, &
                "host sampling without a sampler is refused: " // err_msg)
+    ! MoorDyn-F's `SEASTATE WaterKin` row chooses SeaState's field: the adapter's own sampling.
+    call cd_md_write_text(seastate_deck, deck_text("SEASTATE WaterKin" // newline), err_msg)
+    call cd_md_init(core, seastate_deck, host_settings(1.0_dp), x, err_stat, err_msg, uniform_current)
+    call check(err_stat == CD_MD_OK, "a deck with SEASTATE WaterKin takes the host's field: " // err_msg)
+    if (err_stat == CD_MD_OK) call cd_md_end(core)
+    call cd_md_delete_file(seastate_deck)
     call cd_md_init(core, plain_deck, host_settings(1.0_dp), x, err_stat, err_msg, wave_field)
     if (err_stat /= CD_MD_OK) return
     x_before = x

@@ -694,6 +694,7 @@ contains
       return
     end if
     call sampler(t, xyz, velocity, acceleration, waterline_z, sample_stat, sample_msg)
+    if (.not. allocated(sample_msg)) sample_msg = ""
     if (sample_stat >= CD_MD_SEVERE) then
       err_msg = "CableDyn: sampling the host's fluid at t = " // real_text(t) // " s: " // sample_msg
       return

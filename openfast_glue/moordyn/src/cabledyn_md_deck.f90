@@ -34,7 +34,12 @@ module cabledyn_md_deck
     logical :: has_dtm = .false.
     real(dp) :: dtm = 0
     logical :: has_bathymetry = .false.
+    real(dp) :: rho_inf = 0.4_dp ! generalised-alpha rhoInf (docs/options.md; the library checks it)
     integer :: options_end = 0 ! last line of the OPTIONS section (0: none)
+    integer, allocatable :: control_ids(:) ! ChannelID of each CONTROL row (ServoDyn's channels)
+    integer :: own_fluid_line = 0 ! an OPTIONS row giving the deck its own current or waves (0: none)
+    integer :: seastate_line = 0 ! MoorDyn-F's `SEASTATE WaterKin` row (0: none)
+    character(len=:), allocatable :: own_fluid_key
   end type
 
   public :: cd_md_read_deck, cd_md_run_copy, cd_md_choose_step, cd_md_write_text, cd_md_delete_file
@@ -48,15 +53,16 @@ contains
     character(len=:), allocatable, intent(out) :: err_msg
     character(len=:), allocatable :: section, record
     character(len=256) :: token1, token2
-    integer :: k, n_tok, io
-    character(len=256) :: tokens(6)
+    integer :: k, n_tok, io, channel
+    character(len=256) :: tokens(32)
     logical :: numeric
+    real(dp), allocatable :: dynamic_rho_inf
 
     err_msg = ""
     deck%path = path
     call read_lines(path, deck%lines, err_msg)
     if (len(err_msg) > 0) return
-    allocate(deck%points(0))
+    allocate(deck%points(0), deck%control_ids(0))
     section = ""
     do k = 1, size(deck%lines)
       record = strip_comment(deck%lines(k)%text)
@@ -72,6 +78,7 @@ contains
         if (n_tok < 2) cycle
         token1 = trim(tokens(1))
         token2 = lower(trim(tokens(2)))
+        call note_own_fluid(deck, k, tokens, n_tok)
         if (trim(token2) == "dtm" .or. trim(token2) == "dt") then
           read (token1, *, iostat=io) deck%dtm
           if (io /= 0 .or. .not. (deck%dtm > 0 .and. deck%dtm < huge(1.0_dp))) then
@@ -80,6 +87,11 @@ contains
             return
           end if
           deck%has_dtm = .true.
+        else if (token2 == "rhoinf" .or. token2 == "rho_inf") then
+          call read_rho_inf(token1)
+        else if (lower(trim(tokens(1))) == "dynamic_solver" .and. n_tok >= 6) then
+          ! keyword first; its optional sixth token overrides every rhoInf row
+          call read_rho_inf(tokens(6))
         else if (token2 == "bathymetryfile" .or. token2 == "seafloorfile") then
           deck%has_bathymetry = lower(token1) /= "0" .and. lower(token1) /= "none"
         end if
@@ -92,8 +104,27 @@ contains
         end if
         call add_point(deck, k, tokens, err_msg)
         if (len(err_msg) > 0) return
+      case ("CONTROL")
+        ! ChannelID Line(s); the library validates the rows, the adapter only lists the channels
+        ! it asks ServoDyn for (InitOut%CableCChanRqst).
+        if (.not. is_number(tokens(1))) cycle
+        read (tokens(1), *, iostat=io) channel
+        if (io == 0) deck%control_ids = [deck%control_ids, channel]
       end select
     end do
+    if (allocated(dynamic_rho_inf)) deck%rho_inf = dynamic_rho_inf
+  contains
+    subroutine read_rho_inf(text)
+      character(len=*), intent(in) :: text
+      real(dp) :: value
+      read (text, *, iostat=io) value
+      if (io /= 0) return ! the library names a bad value
+      if (lower(trim(tokens(1))) == "dynamic_solver") then
+        dynamic_rho_inf = value
+      else
+        deck%rho_inf = value
+      end if
+    end subroutine
   end subroutine
 
   !> The text of the run copy: the deck with the host's environment, the CableDyn step and a
@@ -118,6 +149,9 @@ contains
       if (point_row_index(deck, k) > 0) then
         row = point_row_index(deck, k)
         text = text // placed_point_row(deck%lines(k)%text, deck%points(row), pose) // newline
+      else if (k == deck%seastate_line) then
+        ! MoorDyn-F's choice of SeaState's field: the adapter samples it at the nodes itself.
+        text = text // "# " // deck%lines(k)%text // " (the OpenFAST adapter samples SeaState)" // newline
       else
         text = text // deck%lines(k)%text // newline
       end if
@@ -237,6 +271,29 @@ contains
     end do
     close (unit)
     lines = lines(1:n)
+  end subroutine
+
+  !> Records the first OPTIONS row that gives the deck a fluid of its own (a current, waves, a
+  !> WaterKin file or MoorDyn's Currents table): with SeaState's field at the nodes it would
+  !> count twice. `none` and 0 are no fluid; WaterKin SEASTATE is SeaState's own.
+  subroutine note_own_fluid(deck, k, tokens, n_tok)
+    type(cd_md_deck_info), intent(inout) :: deck
+    integer, intent(in) :: k, n_tok
+    character(len=*), intent(in) :: tokens(:)
+    character(len=:), allocatable :: key, value
+    if (deck%own_fluid_line > 0 .or. n_tok < 2) return
+    value = trim(lower(tokens(1)))
+    key = trim(lower(tokens(min(n_tok, size(tokens)))))
+    if (key == "current" .or. key == "waves" .or. key == "wavetrain") then
+      if (value == "none") return
+    else
+      key = trim(lower(tokens(2)))
+      if (key /= "waterkin" .and. key /= "wavekin" .and. key /= "currents") return
+      if (value == "seastate" .and. key /= "currents") deck%seastate_line = k
+      if (value == "0" .or. value == "none" .or. value == "seastate") return
+    end if
+    deck%own_fluid_line = k
+    deck%own_fluid_key = trim(tokens(merge(2, n_tok, key == "waterkin" .or. key == "wavekin" .or. key == "currents")))
   end subroutine
 
   subroutine add_point(deck, k, tokens, err_msg)

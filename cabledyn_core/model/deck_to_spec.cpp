@@ -285,7 +285,10 @@ std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck) {
                               "WtrDpth beside a bathymetry file (MoorDyn's wave depth over a 3-D seafloor)",
                               "sea-state issue"));
   if (o.water_kin.value.kind == deck::WaterKinSpec::Kind::kSeaState)
-    out.push_back(unsupported(o.water_kin.line, "WaterKin SEASTATE (host-sampled fields)", "C ABI issue"));
+    out.push_back(refused(o.water_kin.line,
+                          "WaterKin SEASTATE is coupled-only: in OpenFAST the CableDyn module samples SeaState at "
+                          "the line nodes, and a C-ABI host gives the node fluid with "
+                          "CableDyn_EnableNodeFluidFields / CableDyn_UpdateNodeFluidFields"));
   if (o.vessel_motion.value && o.vessel_rao.value)
     out.push_back(refused(o.vessel_rao.line, "OPTIONS vesselMotion and vesselRAO are mutually exclusive"));
   if ((o.vessel_motion.value || o.vessel_rao.value) && o.motion_file.value)
@@ -361,7 +364,7 @@ ModelSpec deck_to_spec(const deck::Deck& deck, std::vector<MotionSample> motion)
       cable.deck_line = row.line;
       for (const deck::LineSection& section : row.sections) {
         const deck::LineType& type = line_type(deck, section.type_name, section.line);
-        cable.sections.push_back({solver_line_type(deck, type), type.ei, section.length, section.num_segs});
+        cable.sections.push_back({solver_line_type(deck, type), type.ei, section.length, section.num_segs, {}});
       }
       for (const deck::EndConnection& connection : deck.end_connections) {
         if (connection.line_id != cable.id) continue;

@@ -45,10 +45,17 @@ void CableDyn_Restore(void* handle, const unsigned char* buffer, int64_t buffer_
     if (buffer_len < 0) throw InputError(function, "buffer_len", "must be >= 0", std::to_string(buffer_len));
     cabledyn::capi::require_array(buffer, buffer_len == 0 ? 1 : buffer_len, function, "buffer");
     const std::span<const std::uint8_t> record(buffer, static_cast<std::size_t>(buffer_len));
-    if (h.session->raw)
+    if (h.session->raw) {
       h.session->raw->restore(record);
-    else
-      cabledyn::model::restore_state(*h.session->model, record);
+      return CD_C_OK;
+    }
+    cabledyn::capi::Session& session = *h.session;
+    cabledyn::model::restore_state(*session.model, record);
+    // The host point fluid is state (format 3): the session's copy follows the model's.
+    const cabledyn::model::Model::HostPointFluid& fluid = session.model->host_point_fluid();
+    for (std::size_t p = 0; p < fluid.samples.size(); ++p) session.point_fluid.set_sample(p, fluid.samples[p]);
+    session.point_fluid.hold(session.model->time());
+    session.fluid_density = fluid.density;
     return CD_C_OK;
   });
 }

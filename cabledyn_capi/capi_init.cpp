@@ -81,12 +81,24 @@ int init_deck(Handle& handle, const char* deck_path, int deck_path_len) {
   const cabledyn::deck::Deck deck = cabledyn::deck::read_deck(path, settings);
   cabledyn::capi::refuse_host_owned_features(deck, true);
   cabledyn::model::ModelSpec spec = cabledyn::model::deck_to_spec(deck);
-  // Bending cables run standalone; the ABI's layout and checkpoint do not carry them yet.
-  if (!spec.hermite_lines.empty())
-    throw InputError("deck line " + std::to_string(spec.hermite_lines.front().deck_line),
-                     "LINE " + std::to_string(spec.hermite_lines.front().id) + " (a finite-EI line, EI > 0)",
-                     "is not supported through the C ABI in this build (its coupling layout and checkpoint do "
-                     "not carry bending cables yet; the standalone driver runs it)");
+  // A deck with finite-EI lines takes the aggregate route (docs/capi.md).
+  const bool aggregate = !spec.hermite_lines.empty();
+  double dt_m = 0.0;
+  if (aggregate) {
+    const std::string cable = "LINE " + std::to_string(spec.hermite_lines.front().id) + " (a finite-EI line, deck line " +
+                              std::to_string(spec.hermite_lines.front().deck_line) + ")";
+    if (!deck.options.dt_m.value)
+      throw InputError("OPTIONS", "dtM",
+                       "must be declared for a deck with finite-EI lines (the C ABI's aggregate route, " + cable +
+                           "): every CableDyn_Step must use it");
+    dt_m = *deck.options.dt_m.value;
+    if (spec.current || spec.sea)
+      throw InputError("deck line " + std::to_string(deck.options.current.line), "current",
+                       "is not supported through the C ABI for a deck with finite-EI lines (the aggregate route, " +
+                           cable + ", runs in still water)");
+    // Every step from its committed state alone, so a restored state continues bit-identically.
+    spec.hermite.reuse_factor_across_steps = false;
+  }
   auto model = std::make_unique<cabledyn::model::Model>(std::move(spec), &handle.messages);
   // OUTPUTS are parsed and checked (a host may evaluate them with CableDyn_EvalChannel); no
   // file is written.
@@ -102,7 +114,8 @@ int init_deck(Handle& handle, const char* deck_path, int deck_path_len) {
   model->set_commit_unconverged(true);
   model->solve_statics();
   model->start_dynamics();
-  std::unique_ptr<cabledyn::capi::Session> session = cabledyn::capi::make_session(std::move(model));
+  std::unique_ptr<cabledyn::capi::Session> session = cabledyn::capi::make_session(std::move(model), aggregate);
+  session->dt_m = dt_m;
   session->channels = std::move(channels);
   handle.session = std::move(session);
   handle.initialized = true;

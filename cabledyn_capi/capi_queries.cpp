@@ -39,14 +39,73 @@ void require_index(int index, int count, const char* function, const char* what)
                      std::to_string(index));
 }
 
+// EI = 0 lines and bending cables.
+int line_count(const Session& session) { return static_cast<int>(session.lines_by_id.size()); }
+
 int object_count(const Session& session, int kind, const char* function) {
   session.require_deck(function);
   switch (kind) {
-    case CD_C_OBJ_LINE: return static_cast<int>(session.model->lines().size());
+    case CD_C_OBJ_LINE: return line_count(session);
     case CD_C_OBJ_POINT: return session.point_count();
     case CD_C_OBJ_BODY:
     case CD_C_OBJ_ROD: return 0;  // bodies and rods arrive with their issue
     default: throw InputError(function, "kind", "is not one of CD_C_OBJ_LINE .. CD_C_OBJ_ROD", std::to_string(kind));
+  }
+}
+
+[[noreturn]] void throw_unknown_quantity(int quantity, const char* function) {
+  throw InputError(function, "quantity", "is not one of CD_C_LINE_POSITION .. CD_C_LINE_SEGMENT_TENSION",
+                   std::to_string(quantity));
+}
+
+// One quantity along a bending cable, End A first, as its OUTPUTS channels give it: node
+// centrelines and their rates, node tensions, the cable's own curvature and EI kappa (the
+// connection moment at a restrained end), the angles of the exact tangent r', element-mean
+// axial forces per segment.
+std::vector<double> cable_values(const cabledyn::model::HermiteLineResult& cable, int quantity, const char* function) {
+  const int nodes = cable.line->node_count();
+  const auto as_vector = [](const Eigen::VectorXd& x) { return std::vector<double>(x.data(), x.data() + x.size()); };
+  std::vector<double> values;
+  switch (quantity) {
+    case CD_C_LINE_POSITION: return as_vector(cable.positions);
+    case CD_C_LINE_VELOCITY: return as_vector(cable.velocities);
+    case CD_C_LINE_ACCELERATION: return as_vector(cable.accelerations);
+    case CD_C_LINE_TENSION: return cabledyn::model::node_tensions(cable);
+    case CD_C_LINE_CURVATURE: return cable.node_curvature;
+    case CD_C_LINE_BEND_MOMENT: return cable.node_bend_moment;
+    case CD_C_LINE_DECLINATION:
+    case CD_C_LINE_AZIMUTH:
+      for (int i = 0; i < nodes; ++i) {
+        const cabledyn::io::TangentAngles angles = cabledyn::io::tangent_angles(cable.state->q.segment<3>(6 * i + 3));
+        values.push_back(quantity == CD_C_LINE_DECLINATION ? angles.declination : angles.azimuth);
+      }
+      return values;
+    case CD_C_LINE_SEGMENT_TENSION: return cable.element_tension;
+    default: throw_unknown_quantity(quantity, function);
+  }
+}
+
+// One quantity along an EI = 0 line, End A first.
+std::vector<double> tension_line_values(const cabledyn::model::LineResult& line, int quantity, const char* function) {
+  const int nodes = line.line->node_count();
+  const std::span<const double> q(line.state->q.data(), static_cast<std::size_t>(line.state->q.size()));
+  std::vector<double> values;
+  switch (quantity) {
+    case CD_C_LINE_POSITION: return {q.begin(), q.end()};
+    case CD_C_LINE_VELOCITY: return {line.state->v.data(), line.state->v.data() + 3 * nodes};
+    case CD_C_LINE_ACCELERATION: return {line.state->a.data(), line.state->a.data() + 3 * nodes};
+    case CD_C_LINE_TENSION: return cabledyn::model::node_tensions(line);
+    case CD_C_LINE_CURVATURE: return cabledyn::io::node_curvatures(q);
+    case CD_C_LINE_BEND_MOMENT: return std::vector<double>(static_cast<std::size_t>(nodes), 0.0);  // EI = 0
+    case CD_C_LINE_DECLINATION:
+    case CD_C_LINE_AZIMUTH:
+      for (int i = 0; i < nodes; ++i) {
+        const cabledyn::io::TangentAngles angles = cabledyn::io::node_tangent_angles(q, i);
+        values.push_back(quantity == CD_C_LINE_DECLINATION ? angles.declination : angles.azimuth);
+      }
+      return values;
+    case CD_C_LINE_SEGMENT_TENSION: return line.element_tension;
+    default: throw_unknown_quantity(quantity, function);
   }
 }
 
@@ -69,7 +128,7 @@ int CableDyn_NPoints(void* handle, int* err_stat) {
 
 int CableDyn_NLines(void* handle, int* err_stat) {
   return count_query(handle, "CableDyn_NLines", err_stat,
-                     [](const Session& s) { return s.raw ? s.raw->line_count() : static_cast<int>(s.model->lines().size()); });
+                     [](const Session& s) { return s.raw ? s.raw->line_count() : line_count(s); });
 }
 
 int CableDyn_NObjects(void* handle, int kind, int* err_stat) {
@@ -84,10 +143,18 @@ void CableDyn_GetObjectInfo(void* handle, int kind, int index, int* id, int* n_n
     require_index(index, object_count(session, kind, function), function, "objects of this kind");
     int values[3] = {0, 1, 0};
     if (kind == CD_C_OBJ_LINE) {
-      const auto& line = session.model->lines()[session.lines_by_id[index]];
-      values[0] = line.id;
-      values[1] = line.line->node_count();
-      values[2] = 0;  // EI = 0
+      const int entry = session.lines_by_id[index];
+      if (entry >= 0) {
+        const auto& line = session.model->lines()[entry];
+        values[0] = line.id;
+        values[1] = line.line->node_count();
+        values[2] = 0;  // EI = 0
+      } else {
+        const auto& cable = session.model->hermite_lines()[-1 - entry];
+        values[0] = cable.id;
+        values[1] = cable.line->node_count();
+        values[2] = 1;  // finite EI
+      }
     } else {
       const auto& point = session.model->points()[index];
       values[0] = point.id;
@@ -105,30 +172,11 @@ void CableDyn_GetLineValues(void* handle, int index, int quantity, double* out, 
   *err_stat = cabledyn::capi::entry(handle, function, Needs::kModel, [&](Handle& h) {
     const Session& session = *h.session;
     session.require_deck(function);
-    require_index(index, static_cast<int>(session.model->lines().size()), function, "lines");
-    const cabledyn::model::LineResult& line = session.model->lines()[session.lines_by_id[index]];
-    const int nodes = line.line->node_count();
-    const std::span<const double> q(line.state->q.data(), static_cast<std::size_t>(line.state->q.size()));
-    std::vector<double> values;
-    switch (quantity) {
-      case CD_C_LINE_POSITION: values.assign(q.begin(), q.end()); break;
-      case CD_C_LINE_VELOCITY: values.assign(line.state->v.data(), line.state->v.data() + 3 * nodes); break;
-      case CD_C_LINE_ACCELERATION: values.assign(line.state->a.data(), line.state->a.data() + 3 * nodes); break;
-      case CD_C_LINE_TENSION: values = cabledyn::model::node_tensions(line); break;
-      case CD_C_LINE_CURVATURE: values = cabledyn::io::node_curvatures(q); break;
-      case CD_C_LINE_BEND_MOMENT: values.assign(static_cast<std::size_t>(nodes), 0.0); break;  // EI = 0
-      case CD_C_LINE_DECLINATION:
-      case CD_C_LINE_AZIMUTH:
-        for (int i = 0; i < nodes; ++i) {
-          const cabledyn::io::TangentAngles angles = cabledyn::io::node_tangent_angles(q, i);
-          values.push_back(quantity == CD_C_LINE_DECLINATION ? angles.declination : angles.azimuth);
-        }
-        break;
-      case CD_C_LINE_SEGMENT_TENSION: values = line.element_tension; break;
-      default:
-        throw InputError(function, "quantity", "is not one of CD_C_LINE_POSITION .. CD_C_LINE_SEGMENT_TENSION",
-                         std::to_string(quantity));
-    }
+    require_index(index, line_count(session), function, "lines");
+    const int entry = session.lines_by_id[index];
+    const std::vector<double> values =
+        entry < 0 ? cable_values(session.model->hermite_lines()[-1 - entry], quantity, function)
+                  : tension_line_values(session.model->lines()[entry], quantity, function);
     cabledyn::capi::require_size(n_out, static_cast<long long>(values.size()), function, "n_out",
                                  "the value count of this quantity");
     cabledyn::capi::require_array(out, n_out, function, "out");

@@ -24,15 +24,23 @@ void require_finite_output(const double* data, long long count, const char* func
                              "evaluated to a non-finite value", format_value(data[k]));
 }
 
-std::unique_ptr<Session> make_session(std::unique_ptr<model::Model> model) {
+std::unique_ptr<Session> make_session(std::unique_ptr<model::Model> model, bool aggregate) {
   auto session = std::make_unique<Session>();
+  session->aggregate = aggregate;
   const auto& points = model->points();
   const auto& spec = model->spec();
-  // Free/Connect points are the model's own DOFs (the junction scheme), never the host's.
+  // Point route: every held point with a line end. Aggregate route: the Coupled/Vessel points
+  // only, attached or not (the original's layout). Free/Connect points are the model's own
+  // DOFs (the junction scheme), never the host's.
   std::vector<bool> attached(points.size(), false);
-  for (const model::LineSpec& line : spec.lines) {
-    attached[model->point_index(line.end_a_point)] = true;
-    attached[model->point_index(line.end_b_point)] = true;
+  if (aggregate) {
+    for (std::size_t k = 0; k < points.size(); ++k)
+      attached[k] = spec.points[k].kind == model::PointKind::kCoupled || spec.points[k].kind == model::PointKind::kVessel;
+  } else {
+    for (const model::LineSpec& line : spec.lines) {
+      attached[model->point_index(line.end_a_point)] = true;
+      attached[model->point_index(line.end_b_point)] = true;
+    }
   }
   for (std::size_t k = 0; k < points.size(); ++k)
     if (spec.points[k].kind == model::PointKind::kFree) attached[k] = false;
@@ -42,10 +50,12 @@ std::unique_ptr<Session> make_session(std::unique_ptr<model::Model> model) {
       session->block_of_point[k] = static_cast<int>(session->coupled_points.size());
       session->coupled_points.push_back(static_cast<int>(k));
     }
-  session->lines_by_id.resize(model->lines().size());
-  std::iota(session->lines_by_id.begin(), session->lines_by_id.end(), 0);
-  std::sort(session->lines_by_id.begin(), session->lines_by_id.end(),
-            [&](int a, int b) { return model->lines()[a].id < model->lines()[b].id; });
+  const int tension_lines = static_cast<int>(model->lines().size());
+  const int cables = static_cast<int>(model->hermite_lines().size());
+  for (int k = 0; k < tension_lines; ++k) session->lines_by_id.push_back(k);
+  for (int k = 0; k < cables; ++k) session->lines_by_id.push_back(-1 - k);
+  const auto id_of = [&](int entry) { return entry >= 0 ? model->lines()[entry].id : model->hermite_lines()[-1 - entry].id; };
+  std::sort(session->lines_by_id.begin(), session->lines_by_id.end(), [&](int a, int b) { return id_of(a) < id_of(b); });
   session->point_fluid = env::HostFluidField(points.size());
   for (std::size_t k = 0; k < points.size(); ++k) session->point_fluid.publish_point(k, points[k].motion.position);
   session->model = std::move(model);
@@ -84,6 +94,17 @@ void coupled_loads(Session& session, double* loads) {
     for (int end = 0; end < 2; ++end)
       if (blocks[end] >= 0)  // a free point's end load stays in the model
         for (int c = 0; c < 3; ++c) loads[3 * blocks[end] + c] += reaction[3 * end + c];
+  }
+  // A bending cable's end force is its converged f_int - f_ext at the end (a function of the
+  // committed state, so a restored state gives the same load); its end node's inertia and
+  // any connection moment are not in the xyz layout.
+  for (const model::HermiteLineResult& cable : model.hermite_lines()) {
+    const model::HermiteLineSpec& spec = model.spec().hermite_lines[static_cast<std::size_t>(&cable - model.hermite_lines().data())];
+    const int blocks[2] = {session.block_of_point[model.point_index(spec.end_a_point)],
+                           session.block_of_point[model.point_index(spec.end_b_point)]};
+    for (int end = 0; end < 2; ++end)
+      if (blocks[end] >= 0)
+        for (int c = 0; c < 3; ++c) loads[3 * blocks[end] + c] += cable.end_force[3 * end + c];
   }
   require_finite_output(loads, n, "coupled loads", "coupled_loads");
 }

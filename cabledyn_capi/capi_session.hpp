@@ -29,8 +29,13 @@ struct Session {
   std::vector<int> coupled_points;
   /// Block of each point, or -1 for a point no line end is attached to.
   std::vector<int> block_of_point;
-  /// Line indices (into model->lines()) in ascending deck id: the object-query order.
+  /// Every line in ascending deck id (the object-query order): k >= 0 is model->lines()[k]
+  /// (EI = 0), -1 - k is model->hermite_lines()[k] (finite EI).
   std::vector<int> lines_by_id;
+  /// The aggregate route (a deck with finite-EI lines, docs/capi.md): the layout is the
+  /// Coupled/Vessel points only, every Step must use the deck's dtM, still water only.
+  bool aggregate{false};
+  double dt_m{0.0};  ///< s, the deck's dtM on the aggregate route
   /// Host point fluid fields (CableDyn_UpdatePointFluidFields), one sample per deck point,
   /// and their density (0: point hydrodynamics off).
   env::HostFluidField point_fluid;
@@ -54,7 +59,7 @@ void refuse_host_owned_features(const deck::Deck& deck, bool host_sets_controls 
 
 /// A session over a model whose statics and initial accelerations are solved: host motion
 /// activated at the points' positions, soft non-convergence committed, layout built.
-std::unique_ptr<Session> make_session(std::unique_ptr<model::Model> model);
+std::unique_ptr<Session> make_session(std::unique_ptr<model::Model> model, bool aggregate = false);
 
 /// Sets every coupled block's committed motion to (q, v, a) and re-solves the interior
 /// accelerations at the model time (UpdateStates); atomic: on any failure the model is
@@ -62,7 +67,8 @@ std::unique_ptr<Session> make_session(std::unique_ptr<model::Model> model);
 void apply_coupled_motion(Session& session, const double* q, const double* v, const double* a);
 
 /// The loads of the committed state at the coupled DOFs (n = coupled_dof_count()), summed
-/// over the lines attached to each point. Throws ConvergenceError naming the DOF if one is
+/// over the lines attached to each point (EI = 0 lines: the end reaction with the end inertia;
+/// bending cables: the end force without it). Throws ConvergenceError naming the DOF if one is
 /// not finite.
 void coupled_loads(Session& session, double* loads);
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cabledyn_core/model/coupled_derivatives.hpp"
+#include "cabledyn_core/model/model_checkpoint.hpp"
 #include "capi_entry.hpp"
 
 namespace {
@@ -77,6 +78,10 @@ void CableDyn_UpdatePointFluidFields(void* handle, const double* fluid_velocity,
   *err_stat = cabledyn::capi::entry(handle, function, Needs::kModel, [&](Handle& h) {
     Session& session = *h.session;
     session.require_deck(function);  // raw-array handles have no point system
+    if (session.aggregate)
+      throw InputError(function, "handle",
+                       "holds a deck with finite-EI lines (the aggregate route), which runs in still water: "
+                       "host point fluid fields are not offered on it");
     cabledyn::capi::require_size(n_point, session.point_count(), function, "n_point", "CableDyn_NPoints");
     cabledyn::capi::require_array(fluid_velocity, 3LL * n_point, function, "fluid_velocity");
     cabledyn::capi::require_array(fluid_acceleration, 3LL * n_point, function, "fluid_acceleration");
@@ -86,16 +91,21 @@ void CableDyn_UpdatePointFluidFields(void* handle, const double* fluid_velocity,
     cabledyn::capi::require_finite_array(waterline_z, n_point, function, "waterline_z");
     if (!(std::isfinite(fluid_density) && fluid_density >= 0.0))
       throw InputError(function, "fluid_density", "must be finite and >= 0", cabledyn::format_value(fluid_density));
-    // Filled into a copy and swapped in: the call is atomic.
+    // Filled into copies and swapped in: the call is atomic. The model reads its copy (the
+    // Free/Connect points' hydrodynamics, held over the next steps; the checkpoint carries it).
     cabledyn::env::HostFluidField field = session.point_fluid;
+    cabledyn::model::Model::HostPointFluid held;
+    held.density = fluid_density;
     for (int p = 0; p < n_point; ++p) {
       cabledyn::env::FluidSample sample;
       sample.velocity = Eigen::Vector3d(fluid_velocity + 3 * p);
       sample.acceleration = Eigen::Vector3d(fluid_acceleration + 3 * p);
       sample.surface_z = waterline_z[p];
       field.set_sample(static_cast<std::size_t>(p), sample);
+      held.samples.push_back(sample);
     }
     field.hold(session.model->time());
+    session.model->set_host_point_fluid(std::move(held));
     session.point_fluid = std::move(field);
     session.fluid_density = fluid_density;
     return CD_C_OK;
@@ -114,6 +124,12 @@ void CableDyn_Step(void* handle, double dt, const double* q_coupled, const doubl
     if (!(std::isfinite(dt) && dt > 0.0))
       throw InputError(function, "dt", "must be finite and > 0", cabledyn::format_value(dt));
     check_motion(session, q_coupled, v_coupled, a_coupled, n_coupled_dof, function);
+    // The aggregate route steps at the deck's dtM only (to 1e-6 relative, the MD_C face's rule).
+    if (session.aggregate && !(std::abs(dt - session.dt_m) <= 1e-6 * session.dt_m))
+      throw InputError(function, "dt",
+                       "must equal the deck's dtM = " + cabledyn::format_value(session.dt_m) +
+                           " s on a deck with finite-EI lines (the aggregate route)",
+                       cabledyn::format_value(dt));
     if (session.raw) {
       // Commits every line or none (a hard failure throws before anything changes).
       const cabledyn::dynamics::RawStepReport report = session.raw->step(dt, q_coupled, v_coupled, a_coupled);
@@ -133,12 +149,16 @@ void CableDyn_Step(void* handle, double dt, const double* q_coupled, const doubl
       }
       motion.set_target(static_cast<std::size_t>(session.coupled_points[block]), target);
     }
+    // A hard failure commits no line, but a failed attempt may leave caches behind (the
+    // junction scheme's end stiffnesses): the state at t is put back from a record of it.
+    const std::vector<std::uint8_t> before = cabledyn::model::save_state(model);
     try {
       model.advance(dt);  // commits all lines or none (the soft non-convergence commits)
     } catch (...) {
       // Nothing was committed: drop the targets so the model reads as it was at t.
       motion.discard_targets();
       model.line_control().discard_targets(model.time());
+      cabledyn::model::restore_state(model, before);
       throw;
     }
     *converged = model.last_step_converged();
@@ -192,6 +212,10 @@ void CableDyn_CalcOutputDerivatives(void* handle, const double* q_coupled, const
       for (double* block : blocks) std::fill(block, block + nn, 0.0);
     };
     clear();
+    if (session.aggregate)
+      throw InputError(function, "handle",
+                       "holds a deck with finite-EI lines (the aggregate route): the analytic load Jacobians "
+                       "are not offered for bending cables");
     // Per-line condensation holds each line's ends: exact only when no end is a free point.
     if (session.model)
       for (const auto& point : session.model->spec().points)

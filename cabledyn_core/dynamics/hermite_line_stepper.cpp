@@ -328,8 +328,9 @@ StepOutcome HermiteLineStepper::attempt(const HermiteLineState& committed, doubl
       // One correction beyond the tolerance with the last factorisation (spec: r_n enters
       // every later step, so a loose tolerance must not bias the response).
       // Without a factorisation of this step (the predictor already within tolerance), the
-      // previous step's factors serve if they were built for the same dt.
-      if (factor_usable || (factored_dt_ == dt && lu_.factorized())) {
+      // previous step's factors serve if they were built for the same dt and reuse across
+      // steps is on (off, every step depends on its committed state alone: checkpoints).
+      if (factor_usable || (settings_.reuse_factor_across_steps && factored_dt_ == dt && lu_.factorized())) {
         lu_.solve_in_place(g_free_);
         dofs_.add_scaled(g_free_, -1.0, next.q);
         evaluate(next.q, false);

@@ -55,7 +55,8 @@ struct HermiteStepperSettings {
   /// modified_newton: reuse the factorised tangent within a step while each iterate cuts the
   /// residual to a quarter of the previous one (rebuilt otherwise; the tolerance is the same).
   bool modified_newton{false};
-  /// Start a constant-acceleration step on the previous step's factor (standalone runs; a
+  /// Start a constant-acceleration step on the previous step's factor, and let a step whose
+  /// predictor already meets the tolerance take its last correction on it (standalone runs; a
   /// coupled aggregate factorises every step, because the factor is not checkpointed).
   bool reuse_factor_across_steps{true};
 };

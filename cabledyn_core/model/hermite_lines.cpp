@@ -87,6 +87,7 @@ void Model::build_hermite_lines() {
   settings.tensile_safety = spec_.hermite.tensile_safety;
   settings.tensile_strain_tolerance = spec_.hermite.tensile_strain_tolerance;
   settings.modified_newton = spec_.hermite.modified_newton;
+  settings.reuse_factor_across_steps = spec_.hermite.reuse_factor_across_steps;
   const env::FluidField* fluid = spec_.sea ? spec_.sea.get() : (spec_.current ? &*spec_.current : nullptr);
   if (!fluid) fluid = &kStillWater;
   for (const HermiteLineSpec& cable : spec_.hermite_lines) {
@@ -265,6 +266,18 @@ void Model::refresh_hermite_results() {
     point_results_[runtime.point_a].force += out.end_force.head<3>();
     point_results_[runtime.point_b].force += out.end_force.tail<3>();
   }
+}
+
+Model::HermiteMemory Model::hermite_memory(int k) const {
+  const HermiteRuntime& runtime = *hermite_.at(k);
+  return {runtime.committed, runtime.end_force, runtime.end_moment};
+}
+
+void Model::set_hermite_memory(int k, const HermiteMemory& memory) {
+  HermiteRuntime& runtime = *hermite_.at(k);
+  runtime.committed = memory.state;
+  runtime.end_force = memory.end_force;
+  runtime.end_moment = memory.end_moment;
 }
 
 HermiteRunStats Model::hermite_stats() const {

@@ -74,6 +74,18 @@ dynamics::EndMotion point_at(const dynamics::GeneralisedAlpha& s, const dynamics
 
 }  // namespace
 
+object::PointLoad Model::free_point_load(int k, const Eigen::Vector3d& q, const Eigen::Vector3d& v, double t) const {
+  const FreePoint& p = free_points_[k];
+  const object::PointFluid point_fluid{spec_.environment.water_density, spec_.environment.gravity};
+  // The host's samples replace the deck's fluid at the point, so neither is counted twice.
+  if (host_point_fluid_.density > 0.0)
+    return object::evaluate_host_point_load(p.params, point_fluid, q, v, host_point_fluid_.samples[p.point],
+                                            host_point_fluid_.density);
+  const env::FluidField* fluid = dynamic_fluid();
+  const env::FluidSample sample = fluid ? fluid->sample(q, t) : env::FluidSample{};
+  return object::evaluate_point_load(p.params, point_fluid, q, v, sample);
+}
+
 void Model::start_free_point_dynamics() {
   // Both schemes start from the instantaneous acceleration of the initial state: with the
   // lines' interiors following the points (M_ff a_f = f_f - M_fp a_p), the end reaction is
@@ -81,13 +93,10 @@ void Model::start_free_point_dynamics() {
   const int size = 3 * static_cast<int>(free_points_.size());
   Eigen::MatrixXd matrix = Eigen::MatrixXd::Zero(size, size);
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(size);
-  const env::FluidField* fluid = spec_.sea ? spec_.sea.get() : (spec_.current ? &*spec_.current : nullptr);
-  const object::PointFluid point_fluid{spec_.environment.water_density, spec_.environment.gravity};
   for (std::size_t k = 0; k < free_points_.size(); ++k) {
     const FreePoint& p = free_points_[k];
-    const env::FluidSample sample = fluid ? fluid->sample(p.committed.position, time_) : env::FluidSample{};
     const object::PointLoad load =
-        object::evaluate_point_load(p.params, point_fluid, p.committed.position, p.committed.velocity, sample);
+        free_point_load(static_cast<int>(k), p.committed.position, p.committed.velocity, time_);
     matrix.block<3, 3>(3 * k, 3 * k) += (p.params.mass + load.added_mass) * Eigen::Matrix3d::Identity();
     rhs.segment<3>(3 * k) += load.force;
   }
@@ -174,8 +183,7 @@ bool Model::system_attempt(const SystemState& start, double t, double dt, System
       const Eigen::Vector3d q_alpha = (1.0 - s.alpha_f) * next.position + s.alpha_f * start.points[k].position;
       const Eigen::Vector3d v_alpha = (1.0 - s.alpha_f) * next.velocity + s.alpha_f * start.points[k].velocity;
       const Eigen::Vector3d a_alpha = (1.0 - s.alpha_m) * next.acceleration + s.alpha_m * start.points[k].acceleration;
-      const env::FluidSample sample = fluid ? fluid->sample(q_alpha, t_alpha) : env::FluidSample{};
-      const object::PointLoad load = object::evaluate_point_load(p.params, point_fluid, q_alpha, v_alpha, sample);
+      const object::PointLoad load = free_point_load(k, q_alpha, v_alpha, t_alpha);
       const double mass = p.params.mass + load.added_mass;
       residual.segment<3>(3 * k) = mass * a_alpha - load.force;
       jacobian.block<3, 3>(3 * k, 3 * k) += (1.0 - s.alpha_m) * mass * Eigen::Matrix3d::Identity() -

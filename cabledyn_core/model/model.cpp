@@ -109,6 +109,7 @@ Model::Model(ModelSpec spec, MessageSink* messages)
       throw InputError(free.name, "attachments", "a Free/Connect point must have at least one line attached");
   // FAILURE rows and their reserve points (model/line_failure.cpp); the rule above is the deck's.
   build_failures();
+  host_point_fluid_.samples.assign(point_results_.size(), env::FluidSample{});  // off until a host sets it
 
   build_hermite_lines();
 
@@ -349,6 +350,16 @@ void Model::set_junction_memory(const JunctionMemory& memory) {
     lines_[system_lines_[j]]->end_stiffness = memory.end_stiffness.at(j);
     lines_[system_lines_[j]]->end_stiffness_dt = memory.end_stiffness_dt.at(j);
   }
+}
+
+void Model::set_host_point_fluid(HostPointFluid fluid) {
+  if (fluid.samples.size() != point_results_.size())
+    throw InputError(spec_.name, "host point fluid", "needs one sample per point (" +
+                                                         std::to_string(point_results_.size()) + ")",
+                     std::to_string(fluid.samples.size()));
+  if (!(fluid.density >= 0.0) || !std::isfinite(fluid.density))
+    throw InputError(spec_.name, "host point fluid density", "must be finite and >= 0", format_value(fluid.density));
+  host_point_fluid_ = std::move(fluid);
 }
 
 dynamics::RecoveryStats Model::recovery_stats() const {

@@ -228,6 +228,26 @@ class Model {
     std::vector<double> tensions;
   };
   std::vector<FailureRecord> failure_records() const;
+  /// Bending cable k's committed state with the end forces and connection moments evaluated
+  /// at it (model_checkpoint): what its results and the next step read.
+  struct HermiteMemory {
+    dynamics::HermiteLineState state;
+    Eigen::Matrix<double, 6, 1> end_force{Eigen::Matrix<double, 6, 1>::Zero()};
+    Eigen::Matrix<double, 6, 1> end_moment{Eigen::Matrix<double, 6, 1>::Zero()};
+  };
+  HermiteMemory hermite_memory(int k) const;
+  /// Sets it back (sizes checked by the caller against hermite_memory()); refresh() after it.
+  void set_hermite_memory(int k, const HermiteMemory& memory);
+  /// The host's fluid at the points (C ABI CableDyn_UpdatePointFluidFields): with density > 0
+  /// it replaces the deck's fluid for the Free/Connect points' drag, fluid inertia and added
+  /// mass (object::evaluate_host_point_load); one sample per point, points() order.
+  struct HostPointFluid {
+    double density{0.0};  ///< kg/m^3; 0: off, the deck's fluid acts
+    std::vector<env::FluidSample> samples;
+  };
+  const HostPointFluid& host_point_fluid() const noexcept { return host_point_fluid_; }
+  /// Throws InputError for a sample count other than points().size() or a negative density.
+  void set_host_point_fluid(HostPointFluid fluid);
   /// Resets the line ends to the deck's and replays the fired rows in firing order (the free
   /// points' and lines' committed states are the caller's to set after it).
   void set_failure_records(const std::vector<FailureRecord>& records);
@@ -257,6 +277,8 @@ class Model {
   void solve_free_point_statics();
   // model/line_system_dynamics.cpp
   void start_free_point_dynamics();
+  // The external load on free point k at (q, v, t): the deck's fluid, or the host's.
+  object::PointLoad free_point_load(int k, const Eigen::Vector3d& q, const Eigen::Vector3d& v, double t) const;
   void advance_line_system(double t, double dt);
   bool system_attempt(const SystemState& start, double t, double dt, SystemState& result, double& worst_ratio,
                       int& worst_point);
@@ -289,6 +311,7 @@ class Model {
   double time_{0.0};
   int last_iterations_{0};
   HostMotion host_motion_;
+  HostPointFluid host_point_fluid_;
   LineControl control_;
   bool commit_unconverged_{false};
   bool last_converged_{true};

@@ -117,6 +117,16 @@ std::uint64_t model_fingerprint(const Model& model) {
   f.add(spec.newton.absolute_tolerance);
   f.add(spec.newton.max_iterations);
   f.add(spec.newton.max_backtracks);
+  // Bending cables (absent from the stream without them, as the FAILURE rows below).
+  for (const HermiteLineResult& cable : model.hermite_lines()) {
+    f.add(cable.id);
+    f.add(static_cast<int>(cable.line->node_count()));
+    for (const auto& element : cable.line->elements())
+      for (double value : {element.params.unstretched_length, element.params.axial_stiffness,
+                           element.params.bending_stiffness, element.params.axial_damping,
+                           element.params.mass_per_length})
+        f.add(value);
+  }
   // FAILURE rows (absent from the stream without them, so other models keep their fingerprint).
   for (const FailureSpec& failure : spec.failures) {
     f.add(failure.id);
@@ -181,13 +191,97 @@ std::vector<Model::FailureRecord> read_failures(const Model& model, std::span<co
 }
 }  // namespace
 
-std::size_t checkpoint_size(const Model& model) {
+namespace {
+constexpr int kFluidSampleValues = 7;  // velocity, acceleration, waterline z
+constexpr int kHermiteEndValues = 12;  // end force [A; B], connection moment [A; B]
+
+// The part format 3 adds after the junction part: the bending cables, then the host's point
+// fluid. Format 2 records end with the junction part.
+std::size_t extension_size(const Model& model) {
+  std::size_t size = 4;
+  for (const HermiteLineResult& cable : model.hermite_lines())
+    size += 4 + 8 * (4 * static_cast<std::size_t>(cable.line->dof_count()) + kHermiteEndValues);
+  return size + 8 + 8 * kFluidSampleValues * model.points().size();
+}
+
+std::size_t record_size(const Model& model, std::uint32_t version) {
   std::size_t size = kHeaderSize + model.points().size() * kValuesPerPoint * 8 + kChecksumSize +
                      failure_size(model) + junction_size(model.junction_memory());
   for (const LineResult& line : model.lines())
     size += dynamics::line_state_record_size(dynamics::line_state_shape(*line.line));
-  return size;
+  return version >= 3 ? size + extension_size(model) : size;
 }
+
+void write_extension(const Model& model, std::vector<std::uint8_t>& out) {
+  put_u32(static_cast<std::uint32_t>(model.hermite_lines().size()), out);
+  for (int k = 0; k < static_cast<int>(model.hermite_lines().size()); ++k) {
+    const Model::HermiteMemory memory = model.hermite_memory(k);
+    put_u32(static_cast<std::uint32_t>(memory.state.q.size()), out);
+    for (const Eigen::VectorXd* v : {&memory.state.q, &memory.state.v, &memory.state.a, &memory.state.force})
+      for (Eigen::Index i = 0; i < v->size(); ++i) put_f64((*v)[i], out);
+    for (int i = 0; i < 6; ++i) put_f64(memory.end_force[i], out);
+    for (int i = 0; i < 6; ++i) put_f64(memory.end_moment[i], out);
+  }
+  const Model::HostPointFluid& fluid = model.host_point_fluid();
+  put_f64(fluid.density, out);
+  for (const env::FluidSample& sample : fluid.samples) {
+    for (int c = 0; c < 3; ++c) put_f64(sample.velocity[c], out);
+    for (int c = 0; c < 3; ++c) put_f64(sample.acceleration[c], out);
+    put_f64(sample.surface_z, out);
+  }
+}
+
+// What the extension holds, parsed and validated; the model untouched.
+struct Extension {
+  std::vector<Model::HermiteMemory> cables;
+  Model::HostPointFluid fluid;
+};
+
+Extension read_extension(const Model& model, std::span<const std::uint8_t> record, std::size_t offset,
+                         std::size_t end) {
+  Extension out;
+  if (end - offset != extension_size(model))
+    throw InputError(kObject, "size", "of the bending-cable and point-fluid record does not match this model's");
+  const std::uint32_t count = get_u32(record.data() + offset);
+  offset += 4;
+  if (count != model.hermite_lines().size())
+    throw InputError(kObject, "bending cable count", mismatch(model.hermite_lines().size(), count));
+  for (int k = 0; k < static_cast<int>(count); ++k) {
+    Model::HermiteMemory memory = model.hermite_memory(k);
+    const std::uint32_t dofs = get_u32(record.data() + offset);
+    offset += 4;
+    if (dofs != memory.state.q.size())
+      throw InputError(kObject, "DOF count of bending cable " + std::to_string(model.hermite_lines()[k].id),
+                       mismatch(memory.state.q.size(), dofs));
+    for (Eigen::VectorXd* v : {&memory.state.q, &memory.state.v, &memory.state.a, &memory.state.force}) {
+      v->resize(dofs);
+      for (std::uint32_t i = 0; i < dofs; ++i, offset += 8) (*v)[i] = get_f64(record.data() + offset);
+      if (!v->allFinite())
+        throw InputError(kObject, "state of bending cable " + std::to_string(model.hermite_lines()[k].id),
+                         "is not finite");
+    }
+    for (int i = 0; i < 6; ++i, offset += 8) memory.end_force[i] = get_f64(record.data() + offset);
+    for (int i = 0; i < 6; ++i, offset += 8) memory.end_moment[i] = get_f64(record.data() + offset);
+    out.cables.push_back(std::move(memory));
+  }
+  out.fluid.density = get_f64(record.data() + offset);
+  offset += 8;
+  if (!(out.fluid.density >= 0.0) || !std::isfinite(out.fluid.density))
+    throw InputError(kObject, "point fluid density", "must be finite and >= 0", format_value(out.fluid.density));
+  out.fluid.samples.resize(model.points().size());
+  for (env::FluidSample& sample : out.fluid.samples) {
+    for (int c = 0; c < 3; ++c, offset += 8) sample.velocity[c] = get_f64(record.data() + offset);
+    for (int c = 0; c < 3; ++c, offset += 8) sample.acceleration[c] = get_f64(record.data() + offset);
+    sample.surface_z = get_f64(record.data() + offset);
+    offset += 8;
+    if (!sample.velocity.allFinite() || !sample.acceleration.allFinite() || !std::isfinite(sample.surface_z))
+      throw InputError(kObject, "point fluid sample", "is not finite");
+  }
+  return out;
+}
+}  // namespace
+
+std::size_t checkpoint_size(const Model& model) { return record_size(model, kCheckpointFormatVersion); }
 
 std::vector<std::uint8_t> save_state(const Model& model) {
   std::vector<std::uint8_t> out;
@@ -219,6 +313,7 @@ std::vector<std::uint8_t> save_state(const Model& model) {
     for (int k = 0; k < 36; ++k) put_f64(memory.end_stiffness[j].data()[k], out);
     put_f64(memory.end_stiffness_dt[j], out);
   }
+  write_extension(model, out);
   put_u64(fnv1a64(out), out);
   return out;
 }
@@ -227,8 +322,13 @@ namespace {
 // The junction part of a record (after the line and FAILURE parts), then the whole state into
 // the model. Throws before changing anything but the model's failure state (the caller's).
 void read_junction_and_apply(Model& model, std::span<const std::uint8_t> record, std::size_t body, std::size_t offset,
-                             double time, const std::vector<dynamics::EndMotion>& motions,
+                             std::uint32_t version, double time, const std::vector<dynamics::EndMotion>& motions,
                              const std::vector<dynamics::TensionLineState>& states) {
+  // Format 3 carries the bending cables and the host's point fluid after the junction part.
+  const std::size_t extension = version >= 3 ? extension_size(model) : 0;
+  if (body - offset < extension) throw InputError(kObject, "size", "ends before the bending-cable record");
+  const std::size_t record_end = body;
+  body -= extension;
   const auto lines = static_cast<std::uint32_t>(states.size());
   Model::JunctionMemory memory = model.junction_memory();
   if (body - offset < 8) throw InputError(kObject, "size", "ends before the junction record");
@@ -256,6 +356,16 @@ void read_junction_and_apply(Model& model, std::span<const std::uint8_t> record,
     offset += 8;
   }
   if (offset != body) throw InputError(kObject, "size", "has trailing bytes after the junction record");
+  Extension parsed;
+  if (version >= 3) {
+    parsed = read_extension(model, record, body, record_end);
+  } else {
+    // Format 2 predates bending cables in a checkpoint and the host's point fluid (off).
+    if (!model.hermite_lines().empty())
+      throw InputError(kObject, "format version", "2 carries no bending cables: this model has finite-EI lines",
+                       std::to_string(version));
+    parsed.fluid.samples.assign(model.points().size(), env::FluidSample{});
+  }
   require_finite(time, kObject, "model time");
   for (std::size_t k = 0; k < motions.size(); ++k)
     for (const Eigen::Vector3d* v : {&motions[k].position, &motions[k].velocity, &motions[k].acceleration})
@@ -266,22 +376,25 @@ void read_junction_and_apply(Model& model, std::span<const std::uint8_t> record,
     for (std::size_t k = 0; k < motions.size(); ++k) model.host_motion().set_current(k, motions[k]);
   for (std::uint32_t k = 0; k < lines; ++k) dynamics::assign_state(states[k], model.committed_state(static_cast<int>(k)));
   model.set_junction_memory(memory);
+  for (std::size_t k = 0; k < parsed.cables.size(); ++k) model.set_hermite_memory(static_cast<int>(k), parsed.cables[k]);
+  model.set_host_point_fluid(std::move(parsed.fluid));
   model.refresh();
 }
 }  // namespace
 
 void restore_state(Model& model, std::span<const std::uint8_t> record) {
-  const std::size_t expected_size = checkpoint_size(model);
   if (record.size() < kHeaderSize + kChecksumSize)
     throw InputError(kObject, "size", "is too short for a checkpoint header (truncated?)",
                      std::to_string(record.size()) + " bytes");
   if (std::memcmp(record.data(), kMagic, 4) != 0)
     throw InputError(kObject, "magic", "is not \"CDCK\": this buffer is not a CableDyn checkpoint");
   const std::uint32_t version = get_u32(record.data() + 4);
-  if (version != kCheckpointFormatVersion)
-    throw InputError(kObject, "format version", "is not supported (this library reads version " +
+  if (version != kCheckpointFormatVersion && version != kOldestCheckpointFormatVersion)
+    throw InputError(kObject, "format version", "is not supported (this library reads versions " +
+                                                    std::to_string(kOldestCheckpointFormatVersion) + " and " +
                                                     std::to_string(kCheckpointFormatVersion) + ")",
                      std::to_string(version));
+  const std::size_t expected_size = record_size(model, version);
   const std::uint64_t stated = get_u64(record.data() + 8);
   if (stated != record.size())
     throw InputError(kObject, "size", "differs from the size its header states (truncated or padded?)",
@@ -322,9 +435,9 @@ void restore_state(Model& model, std::span<const std::uint8_t> record) {
   const Model::JunctionMemory previous_memory = model.junction_memory();
   if (failures) model.set_failure_records(failure_records);
   try {
-    if (failures && record.size() != checkpoint_size(model))
-      throw InputError(kObject, "size", mismatch(checkpoint_size(model), record.size()));
-    read_junction_and_apply(model, record, body, offset, get_f64(record.data() + 24), motions, states);
+    if (failures && record.size() != record_size(model, version))
+      throw InputError(kObject, "size", mismatch(record_size(model, version), record.size()));
+    read_junction_and_apply(model, record, body, offset, version, get_f64(record.data() + 24), motions, states);
   } catch (...) {
     if (failures) {
       model.set_failure_records(previous_failures);

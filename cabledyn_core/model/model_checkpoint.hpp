@@ -4,12 +4,13 @@
 // every value a step reads that is not fixed at construction (shared/DESIGN.md "State, commit,
 // checkpoint"): the model time, the committed motion of every point, each line's
 // TensionLineState (dynamics/line_state_io, friction anchors included) and the junction
-// scheme's state of the Free/Connect points (Model::JunctionMemory), and which FAILURE rows
-// fired (their reserve points are free points).
+// scheme's state of the Free/Connect points (Model::JunctionMemory), which FAILURE rows
+// fired (their reserve points are free points), each bending cable's state and the host's
+// point fluid fields.
 //
-// Record layout (format version 2), every field little-endian whatever the host:
+// Record layout (format version 3), every field little-endian whatever the host:
 //   bytes 0-3     magic "CDCK"
-//   bytes 4-7     format version, uint32 (2)
+//   bytes 4-7     format version, uint32 (3)
 //   bytes 8-15    total record size in bytes, uint64 (checksum included)
 //   bytes 16-23   model fingerprint, uint64 (model_fingerprint)
 //   bytes 24-31   model time, binary64 (s)
@@ -28,7 +29,16 @@
 //                 iteration count, int32; junction steps taken, int64
 //   then          S x 37 binary64: each system line's cached end stiffness (6 x 6, column-
 //                 major) and the dt it was formed at
+//   then          (format 3) number of bending cables H, uint32; per cable its DOF count D,
+//                 uint32, then 4 D binary64 (q, v, a and the converged force r of its
+//                 HermiteLineState) and 12 binary64 (end force on A, B; connection moment on
+//                 A, B: Model::HermiteMemory)
+//   then          (format 3) the host's point fluid (Model::HostPointFluid): its density,
+//                 binary64, and P x 7 binary64 (velocity, acceleration, waterline z per point)
 //   last 8 bytes  FNV-1a 64 checksum of every byte before it, uint64
+//
+// Format 2 is format 3 without its two last parts; it is still restored (into a model without
+// bending cables; the host point fluid is then off).
 #pragma once
 
 #include <cstddef>
@@ -40,7 +50,9 @@
 
 namespace cabledyn::model {
 
-inline constexpr std::uint32_t kCheckpointFormatVersion = 2;
+inline constexpr std::uint32_t kCheckpointFormatVersion = 3;
+/// Records of format 2 (no bending cables, no host point fluid) are still restored.
+inline constexpr std::uint32_t kOldestCheckpointFormatVersion = 2;
 
 /// FNV-1a 64 of bytes, continuing from hash (the offset basis by default).
 std::uint64_t fnv1a64(std::span<const std::uint8_t> bytes,

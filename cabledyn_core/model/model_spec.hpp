@@ -85,6 +85,9 @@ struct HermiteSettings {
   /// maxStrain: a static state with an element-mean strain above it (a line too short for its
   /// span) is refused by name; 0 disables.
   double max_strain{0.5};
+  /// Reuse a tangent factor from one step in the next (standalone runs). A host-coupled model
+  /// (the C ABI) turns it off: the factor is not checkpointed, so a restored run could differ.
+  bool reuse_factor_across_steps{true};
 };
 
 /// A FAILURE row (docs/line_failure.md): the listed lines' ends at `point` detach onto a reserve

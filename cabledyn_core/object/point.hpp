@@ -50,4 +50,15 @@ PointLoad evaluate_point_load(const PointParams& params, const PointFluid& fluid
                               const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
                               const env::FluidSample& sample);
 
+/// The load at position x with velocity v when a host samples the fluid at the point (the C
+/// ABI's CableDyn_UpdatePointFluidFields, the original's documented point hydrodynamics):
+/// weight and buoyancy (m - rho_w V) g as evaluate_point_load with the deck's rho_w, plus, when
+/// wetted (x_z <= sample.surface_z, the host's waterline), 1/2 rho CdA |u - v| (u - v) +
+/// rho V (1 + Ca) du/dt with rho = host_density and u, du/dt the host's velocity and
+/// acceleration; added mass rho V Ca. host_density > 0 (the caller falls back to
+/// evaluate_point_load with the deck's fluid at 0).
+PointLoad evaluate_host_point_load(const PointParams& params, const PointFluid& fluid,
+                                   const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
+                                   const env::FluidSample& sample, double host_density);
+
 }  // namespace cabledyn::object

@@ -52,6 +52,29 @@ TEST(PointLoad, DragVelocityDerivativeMatchesCentralDifferences) {
   }
 }
 
+// The host's fields (C ABI UpdatePointFluidFields): the hydrodynamics take the host's density
+// and its waterline (wetted at z <= waterline_z), weight and buoyancy keep the deck's rho_w.
+TEST(PointLoad, HostFieldsTakeTheHostDensityAndWaterline) {
+  const PointParams params{100.0, 2.0, 3.0, 0.8};
+  env::FluidSample sample;
+  sample.velocity = {1.0, 0.0, 0.0};
+  sample.acceleration = {0.0, 0.2, 0.0};
+  sample.surface_z = -1.0;
+  const double rho = 1000.0;
+  const Eigen::Vector3d velocity(0.25, 0.0, 0.0);
+  const PointLoad wet = evaluate_host_point_load(params, kFluid, {0, 0, -1}, velocity, sample, rho);  // at the waterline
+  EXPECT_DOUBLE_EQ(wet.force.x(), 0.5 * rho * 3.0 * 0.75 * 0.75);
+  EXPECT_DOUBLE_EQ(wet.force.y(), rho * 2.0 * 1.8 * 0.2);
+  EXPECT_DOUBLE_EQ(wet.force.z(), (1025.0 * 2.0 - 100.0) * 9.81);
+  EXPECT_DOUBLE_EQ(wet.added_mass, rho * 2.0 * 0.8);
+  EXPECT_DOUBLE_EQ(wet.d_force_dv(0, 0), -rho * 3.0 * 0.75);  // d/dv of 1/2 rho CdA |u - v| (u - v)
+  const PointLoad dry = evaluate_host_point_load(params, kFluid, {0, 0, -0.999}, velocity, sample, rho);
+  EXPECT_EQ(dry.force.x(), 0.0);
+  EXPECT_EQ(dry.force.y(), 0.0);
+  EXPECT_EQ(dry.added_mass, 0.0);
+  EXPECT_DOUBLE_EQ(dry.force.z(), wet.force.z());
+}
+
 TEST(PointLoad, NegativePropertyIsAnInputErrorNamingThePoint) {
   try {
     validate({-1.0, 0.0, 0.0, 0.0}, "point 4");

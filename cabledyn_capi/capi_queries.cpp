@@ -158,7 +158,10 @@ void CableDyn_GetObjectInfo(void* handle, int kind, int index, int* id, int* n_n
     } else {
       const auto& point = session.model->points()[index];
       values[0] = point.id;
-      values[2] = point.kind == cabledyn::model::PointKind::kFixed ? 1 : 2;
+      // The original's 1 Fixed, 2 Coupled, 3 Free, 4 Connect; the model keeps Free and
+      // Connect as one kind, so both are 3.
+      using Kind = cabledyn::model::PointKind;
+      values[2] = point.kind == Kind::kFixed ? 1 : point.kind == Kind::kFree ? 3 : 2;
     }
     if (id) *id = values[0];
     if (n_nodes) *n_nodes = values[1];

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 #include "cabledyn_core/base/errors.hpp"
 #include "cabledyn_core/model/model_checkpoint.hpp"
@@ -95,11 +94,12 @@ void coupled_loads(Session& session, double* loads) {
       if (blocks[end] >= 0)  // a free point's end load stays in the model
         for (int c = 0; c < 3; ++c) loads[3 * blocks[end] + c] += reaction[3 * end + c];
   }
-  // A bending cable's end force is its converged f_int - f_ext at the end (a function of the
-  // committed state, so a restored state gives the same load); its end node's inertia and
+  // A bending cable gives its end force, -(f_int - f_ext) converged at the end (a function of
+  // the committed state, so a restored state gives the same load); its end node's inertia and
   // any connection moment are not in the xyz layout.
-  for (const model::HermiteLineResult& cable : model.hermite_lines()) {
-    const model::HermiteLineSpec& spec = model.spec().hermite_lines[static_cast<std::size_t>(&cable - model.hermite_lines().data())];
+  for (std::size_t k = 0; k < model.hermite_lines().size(); ++k) {
+    const model::HermiteLineResult& cable = model.hermite_lines()[k];
+    const model::HermiteLineSpec& spec = model.spec().hermite_lines[k];
     const int blocks[2] = {session.block_of_point[model.point_index(spec.end_a_point)],
                            session.block_of_point[model.point_index(spec.end_b_point)]};
     for (int end = 0; end < 2; ++end)

@@ -68,8 +68,9 @@ TEST(CapiPointFluid, TetheredBuoySettlesWhereItsLineBalancesTheHostCurrentsDrag)
   const Settled s = settle(u, 0.0, rho);
   const double drag = 0.5 * rho * kDragArea * u * u;
   const double buoyancy = (kRhoW * kVolume - kMass) * kG;
-  std::printf("buoy: line force (%.9g, %.3g, %.9g) N, closed form (%.9g, 0, %.9g); |v| %.3g m/s, x %.6g m\n",
-              s.line_force.x(), s.line_force.y(), s.line_force.z(), -drag, -buoyancy, s.velocity.norm(),
+  std::printf("buoy: line force - closed form (%.3g, %.3g, %.3g) N of drag %.6g N, buoyancy %.6g N; |v| %.3g m/s, "
+              "x %.6g m\n",
+              s.line_force.x() + drag, s.line_force.y(), s.line_force.z() + buoyancy, drag, buoyancy, s.velocity.norm(),
               s.position.x());
   // The buoy at rest: the line-end force on it cancels its drag and net buoyancy exactly, up to
   // the junction scheme's tolerance (1e-6 of the point's force scale) and the dying transient.
@@ -78,6 +79,18 @@ TEST(CapiPointFluid, TetheredBuoySettlesWhereItsLineBalancesTheHostCurrentsDrag)
   EXPECT_NEAR(s.line_force.z(), -buoyancy, 1e-6 * buoyancy);
   EXPECT_NEAR(s.line_force.y(), 0.0, 1e-9 * buoyancy);
   EXPECT_GT(s.position.x(), 0.5);  // swept downstream
+}
+
+TEST(CapiPointFluid, TheBuoyIsAFreePointObject) {
+  HandleGuard h;
+  init_deck(h.get(), kBuoyDeck);
+  int id = 0, nodes = 0, subtype = 0, status = -1;
+  CableDyn_GetObjectInfo(h.get(), CD_C_OBJ_POINT, 0, &id, &nodes, &subtype, &status);
+  ASSERT_EQ(status, CD_C_OK);
+  EXPECT_EQ(subtype, 3);  // Free
+  CableDyn_GetObjectInfo(h.get(), CD_C_OBJ_POINT, 1, &id, &nodes, &subtype, &status);
+  EXPECT_EQ(subtype, 1);  // Fixed
+  EXPECT_EQ(CableDyn_NCoupledDOF(h.get(), &status), 3);  // the anchor; the buoy is the model's
 }
 
 TEST(CapiPointFluid, DensityZeroOrAWaterlineBelowThePointTakesTheDragAway) {

@@ -118,6 +118,16 @@ std::uint64_t model_fingerprint(const Model& model) {
   f.add(spec.newton.absolute_tolerance);
   f.add(spec.newton.max_iterations);
   f.add(spec.newton.max_backtracks);
+  // Bending cables (absent from the stream without them, as the FAILURE rows below).
+  for (const HermiteLineResult& cable : model.hermite_lines()) {
+    f.add(cable.id);
+    f.add(static_cast<int>(cable.line->node_count()));
+    for (const auto& element : cable.line->elements())
+      for (double value : {element.params.unstretched_length, element.params.axial_stiffness,
+                           element.params.bending_stiffness, element.params.axial_damping,
+                           element.params.mass_per_length})
+        f.add(value);
+  }
   // FAILURE rows (absent from the stream without them, so other models keep their fingerprint).
   for (const FailureSpec& failure : spec.failures) {
     f.add(failure.id);
@@ -189,34 +199,45 @@ std::size_t host_fluid_size(const Model& model) {
   return 4 + (field ? field->point_count() * kValuesPerSample * 8 + 8 : 0);
 }
 
+// The part is the last before the checksum and ends with its count, so a restore finds it from
+// the end whatever the parts before it hold, and format 3 is format 4 without it.
 void write_host_fluid(const Model& model, std::vector<std::uint8_t>& out) {
   const env::HostFluidField* field = model.host_fluid();
-  put_u32(field ? static_cast<std::uint32_t>(field->point_count()) : 0u, out);
-  if (!field) return;
-  for (std::size_t i = 0; i < field->point_count(); ++i) {
-    const env::FluidSample& sample = field->sample_at(i);
-    for (const Eigen::Vector3d* v : {&field->points()[i], &sample.velocity, &sample.acceleration})
-      for (int c = 0; c < 3; ++c) put_f64((*v)[c], out);
-    put_f64(sample.surface_z, out);
-    put_f64(sample.dynamic_pressure, out);
+  if (field) {
+    for (std::size_t i = 0; i < field->point_count(); ++i) {
+      const env::FluidSample& sample = field->sample_at(i);
+      for (const Eigen::Vector3d* v : {&field->points()[i], &sample.velocity, &sample.acceleration})
+        for (int c = 0; c < 3; ++c) put_f64((*v)[c], out);
+      put_f64(sample.surface_z, out);
+      put_f64(sample.dynamic_pressure, out);
+    }
+    put_f64(field->held_time(), out);
   }
-  put_f64(field->held_time(), out);
+  put_u32(field ? static_cast<std::uint32_t>(field->point_count()) : 0u, out);
 }
 
-// Reads the host-fluid part at offset (advanced past it) into a copy of the model's field;
-// validated, the model untouched. Null when the model reads no host field.
+// Reads the host-fluid part that ends at body (body moves to its start) into a copy of the
+// model's field; validated, the model untouched. Null when the model reads no host field.
 std::unique_ptr<env::HostFluidField> read_host_fluid(const Model& model, std::span<const std::uint8_t> record,
-                                                     std::size_t body, std::size_t& offset) {
-  if (body - offset < 4) throw InputError(kObject, "size", "ends before the host fluid record");
-  const std::uint32_t count = get_u32(record.data() + offset);
-  offset += 4;
+                                                     std::uint32_t version, std::size_t start, std::size_t& body) {
+  if (version < 4) {  // formats 2 and 3 have no host-fluid part
+    if (model.host_fluid())
+      throw InputError(kObject, "format version",
+                       "carries no host-sampled fluid: this model reads the host's node samples", std::to_string(version));
+    return nullptr;
+  }
+  if (body - start < 4) throw InputError(kObject, "size", "ends before the host fluid record");
+  const std::uint32_t count = get_u32(record.data() + body - 4);
+  body -= 4;
   const env::HostFluidField* field = model.host_fluid();
   const std::size_t expected = field ? field->point_count() : 0;
   if (count != expected)
     throw InputError(kObject, "host fluid sampling points",
                      mismatch(expected, count) + (field ? "" : " (enable the host's node fluid fields before restoring)"));
   if (!field) return nullptr;
-  if (body - offset < count * kValuesPerSample * 8 + 8) throw InputError(kObject, "size", "ends inside the host fluid record");
+  if (body - start < count * kValuesPerSample * 8 + 8) throw InputError(kObject, "size", "ends inside the host fluid record");
+  body -= count * kValuesPerSample * 8 + 8;
+  std::size_t offset = body;
   auto copy = std::make_unique<env::HostFluidField>(*field);
   for (std::size_t i = 0; i < count; ++i) {
     double values[kValuesPerSample];
@@ -240,13 +261,98 @@ std::unique_ptr<env::HostFluidField> read_host_fluid(const Model& model, std::sp
 }
 }  // namespace
 
-std::size_t checkpoint_size(const Model& model) {
+namespace {
+constexpr int kFluidSampleValues = 7;  // velocity, acceleration, waterline z
+constexpr int kHermiteEndValues = 12;  // end force [A; B], connection moment [A; B]
+
+// The part format 3 adds after the junction part: the bending cables, then the host's point
+// fluid. Format 2 records end with the junction part.
+std::size_t extension_size(const Model& model) {
+  std::size_t size = 4;
+  for (const HermiteLineResult& cable : model.hermite_lines())
+    size += 4 + 8 * (4 * static_cast<std::size_t>(cable.line->dof_count()) + kHermiteEndValues);
+  return size + 8 + 8 * kFluidSampleValues * model.points().size();
+}
+
+std::size_t record_size(const Model& model, std::uint32_t version) {
   std::size_t size = kHeaderSize + model.points().size() * kValuesPerPoint * 8 + kChecksumSize +
-                     failure_size(model) + host_fluid_size(model) + junction_size(model.junction_memory());
+                     failure_size(model) + (version >= 4 ? host_fluid_size(model) : 0) +
+                     junction_size(model.junction_memory());
   for (const LineResult& line : model.lines())
     size += dynamics::line_state_record_size(dynamics::line_state_shape(*line.line));
-  return size;
+  return version >= 3 ? size + extension_size(model) : size;
 }
+
+void write_extension(const Model& model, std::vector<std::uint8_t>& out) {
+  put_u32(static_cast<std::uint32_t>(model.hermite_lines().size()), out);
+  for (int k = 0; k < static_cast<int>(model.hermite_lines().size()); ++k) {
+    const Model::HermiteMemory memory = model.hermite_memory(k);
+    put_u32(static_cast<std::uint32_t>(memory.state.q.size()), out);
+    for (const Eigen::VectorXd* v : {&memory.state.q, &memory.state.v, &memory.state.a, &memory.state.force})
+      for (Eigen::Index i = 0; i < v->size(); ++i) put_f64((*v)[i], out);
+    for (int i = 0; i < 6; ++i) put_f64(memory.end_force[i], out);
+    for (int i = 0; i < 6; ++i) put_f64(memory.end_moment[i], out);
+  }
+  const Model::HostPointFluid& fluid = model.host_point_fluid();
+  put_f64(fluid.density, out);
+  for (const env::FluidSample& sample : fluid.samples) {
+    for (int c = 0; c < 3; ++c) put_f64(sample.velocity[c], out);
+    for (int c = 0; c < 3; ++c) put_f64(sample.acceleration[c], out);
+    put_f64(sample.surface_z, out);
+  }
+}
+
+// What the extension holds, parsed and validated; the model untouched.
+struct Extension {
+  std::vector<Model::HermiteMemory> cables;
+  Model::HostPointFluid fluid;
+};
+
+Extension read_extension(const Model& model, std::span<const std::uint8_t> record, std::size_t offset,
+                         std::size_t end) {
+  Extension out;
+  if (end - offset != extension_size(model))
+    throw InputError(kObject, "size", "of the bending-cable and point-fluid record does not match this model's");
+  const std::uint32_t count = get_u32(record.data() + offset);
+  offset += 4;
+  if (count != model.hermite_lines().size())
+    throw InputError(kObject, "bending cable count", mismatch(model.hermite_lines().size(), count));
+  for (int k = 0; k < static_cast<int>(count); ++k) {
+    Model::HermiteMemory memory = model.hermite_memory(k);
+    const std::uint32_t dofs = get_u32(record.data() + offset);
+    offset += 4;
+    if (dofs != memory.state.q.size())
+      throw InputError(kObject, "DOF count of bending cable " + std::to_string(model.hermite_lines()[k].id),
+                       mismatch(memory.state.q.size(), dofs));
+    for (Eigen::VectorXd* v : {&memory.state.q, &memory.state.v, &memory.state.a, &memory.state.force}) {
+      v->resize(dofs);
+      for (std::uint32_t i = 0; i < dofs; ++i, offset += 8) (*v)[i] = get_f64(record.data() + offset);
+      if (!v->allFinite())
+        throw InputError(kObject, "state of bending cable " + std::to_string(model.hermite_lines()[k].id),
+                         "is not finite");
+    }
+    for (int i = 0; i < 6; ++i, offset += 8) memory.end_force[i] = get_f64(record.data() + offset);
+    for (int i = 0; i < 6; ++i, offset += 8) memory.end_moment[i] = get_f64(record.data() + offset);
+    out.cables.push_back(std::move(memory));
+  }
+  out.fluid.density = get_f64(record.data() + offset);
+  offset += 8;
+  if (!(out.fluid.density >= 0.0) || !std::isfinite(out.fluid.density))
+    throw InputError(kObject, "point fluid density", "must be finite and >= 0", format_value(out.fluid.density));
+  out.fluid.samples.resize(model.points().size());
+  for (env::FluidSample& sample : out.fluid.samples) {
+    for (int c = 0; c < 3; ++c, offset += 8) sample.velocity[c] = get_f64(record.data() + offset);
+    for (int c = 0; c < 3; ++c, offset += 8) sample.acceleration[c] = get_f64(record.data() + offset);
+    sample.surface_z = get_f64(record.data() + offset);
+    offset += 8;
+    if (!sample.velocity.allFinite() || !sample.acceleration.allFinite() || !std::isfinite(sample.surface_z))
+      throw InputError(kObject, "point fluid sample", "is not finite");
+  }
+  return out;
+}
+}  // namespace
+
+std::size_t checkpoint_size(const Model& model) { return record_size(model, kCheckpointFormatVersion); }
 
 std::vector<std::uint8_t> save_state(const Model& model) {
   std::vector<std::uint8_t> out;
@@ -265,7 +371,6 @@ std::vector<std::uint8_t> save_state(const Model& model) {
   }
   for (const LineResult& line : model.lines()) dynamics::write_line_state(*line.state, out);
   write_failures(model, out);
-  write_host_fluid(model, out);
   const Model::JunctionMemory memory = model.junction_memory();
   put_u32(static_cast<std::uint32_t>(memory.free_points.size()), out);
   put_u32(static_cast<std::uint32_t>(memory.end_stiffness.size()), out);
@@ -279,6 +384,8 @@ std::vector<std::uint8_t> save_state(const Model& model) {
     for (int k = 0; k < 36; ++k) put_f64(memory.end_stiffness[j].data()[k], out);
     put_f64(memory.end_stiffness_dt[j], out);
   }
+  write_extension(model, out);
+  write_host_fluid(model, out);
   put_u64(fnv1a64(out), out);
   return out;
 }
@@ -287,8 +394,13 @@ namespace {
 // The junction part of a record (after the line and FAILURE parts), then the whole state into
 // the model. Throws before changing anything but the model's failure state (the caller's).
 void read_junction_and_apply(Model& model, std::span<const std::uint8_t> record, std::size_t body, std::size_t offset,
-                             double time, const std::vector<dynamics::EndMotion>& motions,
+                             std::uint32_t version, double time, const std::vector<dynamics::EndMotion>& motions,
                              const std::vector<dynamics::TensionLineState>& states) {
+  // Format 3 carries the bending cables and the host's point fluid after the junction part.
+  const std::size_t extension = version >= 3 ? extension_size(model) : 0;
+  if (body - offset < extension) throw InputError(kObject, "size", "ends before the bending-cable record");
+  const std::size_t record_end = body;
+  body -= extension;
   const auto lines = static_cast<std::uint32_t>(states.size());
   Model::JunctionMemory memory = model.junction_memory();
   if (body - offset < 8) throw InputError(kObject, "size", "ends before the junction record");
@@ -316,6 +428,16 @@ void read_junction_and_apply(Model& model, std::span<const std::uint8_t> record,
     offset += 8;
   }
   if (offset != body) throw InputError(kObject, "size", "has trailing bytes after the junction record");
+  Extension parsed;
+  if (version >= 3) {
+    parsed = read_extension(model, record, body, record_end);
+  } else {
+    // Format 2 predates bending cables in a checkpoint and the host's point fluid (off).
+    if (!model.hermite_lines().empty())
+      throw InputError(kObject, "format version", "2 carries no bending cables: this model has finite-EI lines",
+                       std::to_string(version));
+    parsed.fluid.samples.assign(model.points().size(), env::FluidSample{});
+  }
   require_finite(time, kObject, "model time");
   for (std::size_t k = 0; k < motions.size(); ++k)
     for (const Eigen::Vector3d* v : {&motions[k].position, &motions[k].velocity, &motions[k].acceleration})
@@ -326,22 +448,25 @@ void read_junction_and_apply(Model& model, std::span<const std::uint8_t> record,
     for (std::size_t k = 0; k < motions.size(); ++k) model.host_motion().set_current(k, motions[k]);
   for (std::uint32_t k = 0; k < lines; ++k) dynamics::assign_state(states[k], model.committed_state(static_cast<int>(k)));
   model.set_junction_memory(memory);
+  for (std::size_t k = 0; k < parsed.cables.size(); ++k) model.set_hermite_memory(static_cast<int>(k), parsed.cables[k]);
+  model.set_host_point_fluid(std::move(parsed.fluid));
   model.refresh();
 }
 }  // namespace
 
 void restore_state(Model& model, std::span<const std::uint8_t> record) {
-  const std::size_t expected_size = checkpoint_size(model);
   if (record.size() < kHeaderSize + kChecksumSize)
     throw InputError(kObject, "size", "is too short for a checkpoint header (truncated?)",
                      std::to_string(record.size()) + " bytes");
   if (std::memcmp(record.data(), kMagic, 4) != 0)
     throw InputError(kObject, "magic", "is not \"CDCK\": this buffer is not a CableDyn checkpoint");
   const std::uint32_t version = get_u32(record.data() + 4);
-  if (version != kCheckpointFormatVersion)
-    throw InputError(kObject, "format version", "is not supported (this library reads version " +
+  if (version < kOldestCheckpointFormatVersion || version > kCheckpointFormatVersion)
+    throw InputError(kObject, "format version", "is not supported (this library reads versions " +
+                                                    std::to_string(kOldestCheckpointFormatVersion) + " to " +
                                                     std::to_string(kCheckpointFormatVersion) + ")",
                      std::to_string(version));
+  const std::size_t expected_size = record_size(model, version);
   const std::uint64_t stated = get_u64(record.data() + 8);
   if (stated != record.size())
     throw InputError(kObject, "size", "differs from the size its header states (truncated or padded?)",
@@ -378,7 +503,10 @@ void restore_state(Model& model, std::span<const std::uint8_t> record) {
     offset += dynamics::read_line_state(record.subspan(offset, body - offset), shape, states[k]);
   }
   const std::vector<Model::FailureRecord> failure_records = read_failures(model, record, body, offset);
-  const std::unique_ptr<env::HostFluidField> host_fluid = read_host_fluid(model, record, body, offset);
+  // The host-fluid part is the record's last: what is before it parses as format 3.
+  std::size_t body_before_fluid = body;
+  const std::unique_ptr<env::HostFluidField> host_fluid =
+      read_host_fluid(model, record, version, offset, body_before_fluid);
   if (!failures && record.size() != expected_size)
     throw InputError(kObject, "size", mismatch(expected_size, record.size()));
   // The fired rows set which line ends sit on which points, and so the junction part's layout:
@@ -394,9 +522,10 @@ void restore_state(Model& model, std::span<const std::uint8_t> record) {
     *model.host_fluid() = *host_fluid;
   }
   try {
-    if (failures && record.size() != checkpoint_size(model))
-      throw InputError(kObject, "size", mismatch(checkpoint_size(model), record.size()));
-    read_junction_and_apply(model, record, body, offset, get_f64(record.data() + 24), motions, states);
+    if (failures && record.size() != record_size(model, version))
+      throw InputError(kObject, "size", mismatch(record_size(model, version), record.size()));
+    read_junction_and_apply(model, record, body_before_fluid, offset, version, get_f64(record.data() + 24), motions,
+                            states);
   } catch (...) {
     if (previous_fluid) *model.host_fluid() = *previous_fluid;
     if (failures) {

@@ -5,11 +5,12 @@
 // checkpoint"): the model time, the committed motion of every point, each line's
 // TensionLineState (dynamics/line_state_io, friction anchors included) and the junction
 // scheme's state of the Free/Connect points (Model::JunctionMemory), which FAILURE rows
-// fired (their reserve points are free points), and the held samples of a host-sampled fluid.
+// fired (their reserve points are free points), each bending cable's state, the host's
+// point fluid fields and the held samples of a host-sampled node fluid.
 //
-// Record layout (format version 3), every field little-endian whatever the host:
+// Record layout (format version 4), every field little-endian whatever the host:
 //   bytes 0-3     magic "CDCK"
-//   bytes 4-7     format version, uint32 (3; 2 had no host-fluid part)
+//   bytes 4-7     format version, uint32 (4)
 //   bytes 8-15    total record size in bytes, uint64 (checksum included)
 //   bytes 16-23   model fingerprint, uint64 (model_fingerprint)
 //   bytes 24-31   model time, binary64 (s)
@@ -22,18 +23,29 @@
 //                 FailTen), the time it fired, binary64, and per listed line the end tension it
 //                 detached at, binary64 (NaN: not detached by this row). Restoring replays the
 //                 fired rows, which sets the junction part's layout below
-//   then          host-fluid sampling points H, uint32 (0: the lines read no host field,
-//                 Model::host_fluid); per point 11 binary64: its published position, held
-//                 velocity, acceleration, surface z and dynamic pressure; then (H > 0) the time
-//                 the samples were held for, binary64. Restoring needs the same H (a record
-//                 with host samples restores into a handle whose node fields are enabled)
 //   then          number of free points F, uint32; number of system lines S, uint32
 //   then          F x 9 binary64: each free point's committed position, velocity, acceleration
 //   then          steps since the last end-stiffness refresh, int32; the last junction
 //                 iteration count, int32; junction steps taken, int64
 //   then          S x 37 binary64: each system line's cached end stiffness (6 x 6, column-
 //                 major) and the dt it was formed at
+//   then          (format 3) number of bending cables H, uint32; per cable its DOF count D,
+//                 uint32, then 4 D binary64 (q, v, a and the converged force r of its
+//                 HermiteLineState) and 12 binary64 (end force on A, B; connection moment on
+//                 A, B: Model::HermiteMemory)
+//   then          (format 3) the host's point fluid (Model::HostPointFluid): its density,
+//                 binary64, and P x 7 binary64 (velocity, acceleration, waterline z per point)
+//   then          (format 4) the host-sampled node fluid (Model::host_fluid), H sampling
+//                 points: per point 11 binary64 (its published position, held velocity,
+//                 acceleration, surface z, dynamic pressure), then (H > 0) the time the
+//                 samples were held for, binary64, and last H, uint32 (0: no host field). A
+//                 record with host samples restores only into a model with a host field of H
+//                 points, and the other way round
 //   last 8 bytes  FNV-1a 64 checksum of every byte before it, uint64
+//
+// Format 3 is format 4 without the host-fluid part, format 2 also without the two last parts;
+// both are still restored (format 2 into a model without bending cables, the host point fluid
+// then off; neither into a model that reads host node samples).
 #pragma once
 
 #include <cstddef>
@@ -45,7 +57,10 @@
 
 namespace cabledyn::model {
 
-inline constexpr std::uint32_t kCheckpointFormatVersion = 3;
+inline constexpr std::uint32_t kCheckpointFormatVersion = 4;
+/// Records of formats 2 (no bending cables, no host point fluid) and 3 (no host node fluid)
+/// are still restored.
+inline constexpr std::uint32_t kOldestCheckpointFormatVersion = 2;
 
 /// FNV-1a 64 of bytes, continuing from hash (the offset basis by default).
 std::uint64_t fnv1a64(std::span<const std::uint8_t> bytes,

@@ -63,6 +63,10 @@ int enable(Handle& handle, int* n_nodes) {
   if (n_nodes == nullptr) throw InputError(function, "n_nodes", "is NULL");
   Session& session = deck_session(handle, function);
   cabledyn::model::Model& model = *session.model;
+  if (session.aggregate)
+    throw InputError(function, "handle",
+                     "holds a deck with finite-EI lines (the aggregate route), which runs in still water, as the "
+                     "original's: its lines read no host fluid");
   if (!session.node_fluid) {
     // The host's samples are the whole fluid: a deck sea or current beside them would be
     // counted twice.

@@ -296,7 +296,8 @@ CABLEDYN_API void CableDyn_SetLineControl(void *handle, int n_channels, const do
  * (MoorDyn's external wave kinematics). Nodes are numbered line by line in ascending deck id
  * (the object-query order), End A first, 0-based; a point shared by two line ends appears
  * once per line. A line reads at each of its load points the sample of the nearest published
- * node. Raw-array handles have no fluid: every call is CD_C_BAD_INPUT. */
+ * node. Raw-array handles and decks with finite-EI lines (the aggregate route, still water)
+ * have no host fluid: EnableNodeFluidFields is CD_C_BAD_INPUT there. */
 
 /**
  * Makes the host's node samples the fluid of every line's dynamics (still water until the

@@ -75,6 +75,9 @@ ChannelHeader Binding::init(const InitArguments& args) {
   refuse_host_owned_features(deck);
   apply_host_environment(deck, args);
   model::ModelSpec spec = model::deck_to_spec(deck);
+  // A correction restores the state and steps again: every bending-cable step from its
+  // committed state alone (no factor kept from the step before), so that is bit-identical.
+  spec.hermite.reuse_factor_across_steps = false;
 
   // The coupled points' deck coordinates are where they are with the node at its initial
   // pose (the binding's motion mesh: a node at PtfmInit mapped rigidly onto points at their

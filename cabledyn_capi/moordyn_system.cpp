@@ -72,6 +72,9 @@ std::unique_ptr<System> create_system(const std::string& path) {
   const deck::Deck deck = deck::read_deck(path, settings);
   capi::refuse_host_owned_features(deck);
   system->spec = model::deck_to_spec(deck);
+  // Save/Load and Deserialize restore a state: every bending-cable step from its committed
+  // state alone (no factor kept from the step before), so a restored run is bit-identical.
+  system->spec.hermite.reuse_factor_across_steps = false;
   if (system->spec.clock.dt) system->dt_max = *system->spec.clock.dt;
   system->pending = build_model(*system);
   std::vector<io::ChannelToken> tokens;

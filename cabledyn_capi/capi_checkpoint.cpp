@@ -49,13 +49,8 @@ void CableDyn_Restore(void* handle, const unsigned char* buffer, int64_t buffer_
       h.session->raw->restore(record);
       return CD_C_OK;
     }
-    cabledyn::capi::Session& session = *h.session;
-    cabledyn::model::restore_state(*session.model, record);
-    // The host point fluid is state (format 3): the session's copy follows the model's.
-    const cabledyn::model::Model::HostPointFluid& fluid = session.model->host_point_fluid();
-    for (std::size_t p = 0; p < fluid.samples.size(); ++p) session.point_fluid.set_sample(p, fluid.samples[p]);
-    session.point_fluid.hold(session.model->time());
-    session.fluid_density = fluid.density;
+    // The host point and node fluid are model state (format 4): the restore sets them too.
+    cabledyn::model::restore_state(*h.session->model, record);
     return CD_C_OK;
   });
 }

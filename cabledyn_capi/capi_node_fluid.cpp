@@ -3,8 +3,6 @@
 // its node positions, the host (OpenFAST SeaState, a CFD code) samples velocity,
 // acceleration and the local surface there, and the lines read those samples, held, over the
 // next step. The samples live in an env::HostFluidField that every line's dynamics read.
-#include <algorithm>
-#include <cmath>
 #include <memory>
 #include <string>
 #include <utility>
@@ -19,33 +17,26 @@ using cabledyn::capi::Handle;
 using cabledyn::capi::Needs;
 using cabledyn::capi::Session;
 
-// A line's node positions (3 n, End A first), EI = 0 and bending lines alike.
-struct NodeBlock {
-  int id;
-  const Eigen::VectorXd* positions;
-};
-
-// Every line in ascending deck id (the object-query order), with its committed node positions.
-std::vector<NodeBlock> node_blocks(const cabledyn::model::Model& model) {
-  std::vector<NodeBlock> blocks;
-  for (const auto& line : model.lines()) blocks.push_back({line.id, &line.state->q});
-  for (const auto& cable : model.hermite_lines()) blocks.push_back({cable.id, &cable.positions});
-  std::sort(blocks.begin(), blocks.end(), [](const NodeBlock& a, const NodeBlock& b) { return a.id < b.id; });
-  return blocks;
+// Line entry k of Session::lines_by_id (the object-query order, ascending deck id): its
+// committed node positions, 3 per node, End A first, EI = 0 and bending lines alike.
+const Eigen::VectorXd& node_positions(const cabledyn::model::Model& model, int entry) {
+  return entry >= 0 ? model.lines()[static_cast<std::size_t>(entry)].state->q
+                    : model.hermite_lines()[static_cast<std::size_t>(-1 - entry)].positions;
 }
 
-int node_count(const cabledyn::model::Model& model) {
-  long long n = 0;
-  for (const NodeBlock& block : node_blocks(model)) n += block.positions->size() / 3;
+int node_count(const Session& session) {
+  Eigen::Index n = 0;
+  for (const int entry : session.lines_by_id) n += node_positions(*session.model, entry).size() / 3;
   return static_cast<int>(n);
 }
 
 // The committed node positions as the sampling points.
 void publish_nodes(Session& session) {
   std::size_t index = 0;
-  for (const NodeBlock& block : node_blocks(*session.model))
-    for (Eigen::Index i = 0; i < block.positions->size() / 3; ++i)
-      session.node_fluid->publish_point(index++, block.positions->segment<3>(3 * i));
+  for (const int entry : session.lines_by_id) {
+    const Eigen::VectorXd& q = node_positions(*session.model, entry);
+    for (Eigen::Index i = 0; i < q.size() / 3; ++i) session.node_fluid->publish_point(index++, q.segment<3>(3 * i));
+  }
 }
 
 Session& deck_session(Handle& handle, const char* function) {
@@ -80,7 +71,7 @@ int enable(Handle& handle, int* n_nodes) {
     if (model.time() != 0.0)
       throw InputError(function, "model time", "must be 0: enable the node fields before the first CableDyn_Step",
                        cabledyn::format_value(model.time()));
-    auto field = std::make_shared<cabledyn::env::HostFluidField>(static_cast<std::size_t>(node_count(model)));
+    auto field = std::make_shared<cabledyn::env::HostFluidField>(static_cast<std::size_t>(node_count(session)));
     session.node_fluid = field;
     try {
       publish_nodes(session);
@@ -103,21 +94,11 @@ int update(Handle& handle, const double* velocity, const double* acceleration, c
   cabledyn::env::HostFluidField& field = *session.node_fluid;
   const int n = static_cast<int>(field.point_count());
   cabledyn::capi::require_size(n_nodes, n, function, "n_nodes", "CableDyn_NFluidNodes");
-  cabledyn::capi::require_array(velocity, 3LL * n, function, "fluid_velocity");
-  cabledyn::capi::require_array(acceleration, 3LL * n, function, "fluid_acceleration");
-  cabledyn::capi::require_array(waterline_z, n, function, "waterline_z");
   // Everything is checked before a sample changes: a refused call leaves the held samples.
-  cabledyn::capi::require_finite_array(velocity, 3 * n, function, "fluid_velocity");
-  cabledyn::capi::require_finite_array(acceleration, 3 * n, function, "fluid_acceleration");
-  cabledyn::capi::require_finite_array(waterline_z, n, function, "waterline_z");
+  const std::vector<cabledyn::env::FluidSample> samples =
+      cabledyn::capi::host_fluid_samples(velocity, acceleration, waterline_z, n, function);
   cabledyn::model::Model& model = *session.model;
-  for (int i = 0; i < n; ++i) {
-    cabledyn::env::FluidSample sample;
-    sample.velocity = Eigen::Vector3d(velocity + 3 * i);
-    sample.acceleration = Eigen::Vector3d(acceleration + 3 * i);
-    sample.surface_z = waterline_z[i];
-    field.set_sample(static_cast<std::size_t>(i), sample);
-  }
+  for (std::size_t i = 0; i < samples.size(); ++i) field.set_sample(i, samples[i]);
   field.hold(model.time());
   // Samples given before the first step are part of the initial condition: the initial
   // accelerations are re-solved in the fluid they describe.

@@ -23,6 +23,23 @@ void require_finite_output(const double* data, long long count, const char* func
                              "evaluated to a non-finite value", format_value(data[k]));
 }
 
+std::vector<env::FluidSample> host_fluid_samples(const double* velocity, const double* acceleration,
+                                                 const double* waterline_z, int n, const char* function) {
+  require_array(velocity, 3LL * n, function, "fluid_velocity");
+  require_array(acceleration, 3LL * n, function, "fluid_acceleration");
+  require_array(waterline_z, n, function, "waterline_z");
+  require_finite_array(velocity, 3 * n, function, "fluid_velocity");
+  require_finite_array(acceleration, 3 * n, function, "fluid_acceleration");
+  require_finite_array(waterline_z, n, function, "waterline_z");
+  std::vector<env::FluidSample> samples(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    samples[i].velocity = Eigen::Vector3d(velocity + 3 * i);
+    samples[i].acceleration = Eigen::Vector3d(acceleration + 3 * i);
+    samples[i].surface_z = waterline_z[i];
+  }
+  return samples;
+}
+
 std::unique_ptr<Session> make_session(std::unique_ptr<model::Model> model, bool aggregate) {
   auto session = std::make_unique<Session>();
   session->aggregate = aggregate;
@@ -55,8 +72,6 @@ std::unique_ptr<Session> make_session(std::unique_ptr<model::Model> model, bool 
   for (int k = 0; k < cables; ++k) session->lines_by_id.push_back(-1 - k);
   const auto id_of = [&](int entry) { return entry >= 0 ? model->lines()[entry].id : model->hermite_lines()[-1 - entry].id; };
   std::sort(session->lines_by_id.begin(), session->lines_by_id.end(), [&](int a, int b) { return id_of(a) < id_of(b); });
-  session->point_fluid = env::HostFluidField(points.size());
-  for (std::size_t k = 0; k < points.size(); ++k) session->point_fluid.publish_point(k, points[k].motion.position);
   session->model = std::move(model);
   return session;
 }

@@ -36,10 +36,6 @@ struct Session {
   /// Coupled/Vessel points only, every Step must use the deck's dtM, still water only.
   bool aggregate{false};
   double dt_m{0.0};  ///< s, the deck's dtM on the aggregate route
-  /// Host point fluid fields (CableDyn_UpdatePointFluidFields), one sample per deck point,
-  /// and their density (0: point hydrodynamics off).
-  env::HostFluidField point_fluid;
-  double fluid_density{0.0};
   /// Host-sampled fluid at the line nodes (ABI 1.4, capi_node_fluid.cpp), read by every
   /// line's dynamics; null until CableDyn_EnableNodeFluidFields.
   std::shared_ptr<env::HostFluidField> node_fluid;
@@ -63,6 +59,12 @@ void refuse_host_owned_features(const deck::Deck& deck, bool host_sets_controls 
 /// A session over a model whose statics and initial accelerations are solved: host motion
 /// activated at the points' positions, soft non-convergence committed, layout built.
 std::unique_ptr<Session> make_session(std::unique_ptr<model::Model> model, bool aggregate = false);
+
+/// A host's fluid samples of n points or nodes from its three arrays (velocity and local
+/// acceleration 3 per point, waterline z 1), each checked present and finite first
+/// (InputError naming the array). UpdatePointFluidFields and UpdateNodeFluidFields.
+std::vector<env::FluidSample> host_fluid_samples(const double* velocity, const double* acceleration,
+                                                 const double* waterline_z, int n, const char* function);
 
 /// Sets every coupled block's committed motion to (q, v, a) and re-solves the interior
 /// accelerations at the model time (UpdateStates); atomic: on any failure the model is

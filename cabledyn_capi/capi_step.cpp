@@ -83,31 +83,16 @@ void CableDyn_UpdatePointFluidFields(void* handle, const double* fluid_velocity,
                        "holds a deck with finite-EI lines (the aggregate route), which runs in still water: "
                        "host point fluid fields are not offered on it");
     cabledyn::capi::require_size(n_point, session.point_count(), function, "n_point", "CableDyn_NPoints");
-    cabledyn::capi::require_array(fluid_velocity, 3LL * n_point, function, "fluid_velocity");
-    cabledyn::capi::require_array(fluid_acceleration, 3LL * n_point, function, "fluid_acceleration");
-    cabledyn::capi::require_array(waterline_z, n_point, function, "waterline_z");
-    cabledyn::capi::require_finite_array(fluid_velocity, 3 * n_point, function, "fluid_velocity");
-    cabledyn::capi::require_finite_array(fluid_acceleration, 3 * n_point, function, "fluid_acceleration");
-    cabledyn::capi::require_finite_array(waterline_z, n_point, function, "waterline_z");
+    std::vector<cabledyn::env::FluidSample> samples = cabledyn::capi::host_fluid_samples(
+        fluid_velocity, fluid_acceleration, waterline_z, n_point, function);
     if (!(std::isfinite(fluid_density) && fluid_density >= 0.0))
       throw InputError(function, "fluid_density", "must be finite and >= 0", cabledyn::format_value(fluid_density));
-    // Filled into copies and swapped in: the call is atomic. The model reads its copy (the
-    // Free/Connect points' hydrodynamics, held over the next steps; the checkpoint carries it).
-    cabledyn::env::HostFluidField field = session.point_fluid;
+    // The model holds them (the Free/Connect points' hydrodynamics, held over the next steps;
+    // the checkpoint carries them), replaced whole: the call is atomic.
     cabledyn::model::Model::HostPointFluid held;
     held.density = fluid_density;
-    for (int p = 0; p < n_point; ++p) {
-      cabledyn::env::FluidSample sample;
-      sample.velocity = Eigen::Vector3d(fluid_velocity + 3 * p);
-      sample.acceleration = Eigen::Vector3d(fluid_acceleration + 3 * p);
-      sample.surface_z = waterline_z[p];
-      field.set_sample(static_cast<std::size_t>(p), sample);
-      held.samples.push_back(sample);
-    }
-    field.hold(session.model->time());
+    held.samples = std::move(samples);
     session.model->set_host_point_fluid(std::move(held));
-    session.point_fluid = std::move(field);
-    session.fluid_density = fluid_density;
     return CD_C_OK;
   });
 }

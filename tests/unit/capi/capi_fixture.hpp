@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,18 @@ inline Surge oc3_surge(double t) {
   const double sn = std::sin(w * t), cs = std::cos(w * t);
   return {amplitude * r * sn, amplitude * (dr * sn + r * w * cs),
           amplitude * (ddr * sn + 2.0 * dr * w * cs - r * w * w * sn)};
+}
+
+/// The handle's checkpoint record (CableDyn_CheckpointSize, then CableDyn_Checkpoint).
+inline std::vector<unsigned char> checkpoint(void* handle) {
+  int64_t size = 0;
+  int status = -1;
+  CableDyn_CheckpointSize(handle, &size, &status);
+  EXPECT_EQ(status, CD_C_OK);
+  std::vector<unsigned char> record(static_cast<std::size_t>(size));
+  CableDyn_Checkpoint(handle, record.data(), size, &status);
+  EXPECT_EQ(status, CD_C_OK);
+  return record;
 }
 
 class HandleGuard {

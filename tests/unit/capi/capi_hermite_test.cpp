@@ -79,16 +79,6 @@ void run(void* handle, CablesHost& host, int first, int last, std::vector<double
   }
 }
 
-std::vector<unsigned char> checkpoint(void* handle) {
-  int64_t size = 0;
-  int status = -1;
-  CableDyn_CheckpointSize(handle, &size, &status);
-  EXPECT_EQ(status, CD_C_OK);
-  std::vector<unsigned char> record(static_cast<std::size_t>(size));
-  CableDyn_Checkpoint(handle, record.data(), size, &status);
-  EXPECT_EQ(status, CD_C_OK);
-  return record;
-}
 
 TEST(CapiHermite, InitDeckTakesTheAggregateRouteWithTheCoupledPointsOnly) {
   HandleGuard h;

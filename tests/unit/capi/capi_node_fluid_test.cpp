@@ -224,12 +224,8 @@ TEST(CapiNodeFluid, TheHeldSamplesAreInTheCheckpoint) {
     step(a, 0.1);
   }
   host_samples(a, wave, t + 0.05);  // held over the steps after the checkpoint
-  int64_t size = 0;
-  CableDyn_CheckpointSize(a.get(), &size, &status);
-  ASSERT_EQ(status, CD_C_OK) << a.last_error();
-  std::vector<unsigned char> record(static_cast<std::size_t>(size));
-  CableDyn_Checkpoint(a.get(), record.data(), size, &status);
-  ASSERT_EQ(status, CD_C_OK) << a.last_error();
+  const std::vector<unsigned char> record = checkpoint(a.get());
+  const auto size = static_cast<int64_t>(record.size());
   for (int k = 0; k < 3; ++k) step(a, 0.1);  // no new samples: the held ones
 
   HandleGuard b;  // a fresh handle, its node fields enabled, still water held

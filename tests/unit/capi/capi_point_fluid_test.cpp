@@ -104,15 +104,6 @@ TEST(CapiPointFluid, DensityZeroOrAWaterlineBelowThePointTakesTheDragAway) {
   }
 }
 
-std::vector<unsigned char> checkpoint(void* handle) {
-  int64_t size = 0;
-  int status = -1;
-  CableDyn_CheckpointSize(handle, &size, &status);
-  std::vector<unsigned char> record(static_cast<std::size_t>(size));
-  CableDyn_Checkpoint(handle, record.data(), size, &status);
-  EXPECT_EQ(status, CD_C_OK);
-  return record;
-}
 
 TEST(CapiPointFluid, FieldsAreCheckpointedAndAFreshHandleContinuesBitIdentically) {
   HandleGuard straight;

@@ -15,6 +15,10 @@ add_library(cabledyn SHARED
   moordyn_system.cpp
   moordyn_lifecycle.cpp
   moordyn_objects.cpp
+  moordyn_lines.cpp
+  moordyn_line_setters.cpp
+  moordyn_points.cpp
+  moordyn_bodies_rods.cpp
   moordyn_state.cpp
   moordyn_waves.cpp
   moordyn_v1.cpp

@@ -117,6 +117,8 @@ int init_deck(Handle& handle, const char* deck_path, int deck_path_len) {
   std::unique_ptr<cabledyn::capi::Session> session = cabledyn::capi::make_session(std::move(model), aggregate);
   session->dt_m = dt_m;
   session->channels = std::move(channels);
+  for (const auto& point : deck.points)
+    if (point.kind == cabledyn::deck::PointKind::kConnect) session->connect_point_ids.push_back(point.id);
   handle.session = std::move(session);
   handle.initialized = true;
   return CD_C_OK;

@@ -158,10 +158,12 @@ void CableDyn_GetObjectInfo(void* handle, int kind, int index, int* id, int* n_n
     } else {
       const auto& point = session.model->points()[index];
       values[0] = point.id;
-      // The original's 1 Fixed, 2 Coupled, 3 Free, 4 Connect; the model keeps Free and
-      // Connect as one kind, so both are 3.
+      // The original's 1 Fixed, 2 Coupled, 3 Free, 4 Connect (the deck's word: the model
+      // keeps Free and Connect as one kind).
       using Kind = cabledyn::model::PointKind;
-      values[2] = point.kind == Kind::kFixed ? 1 : point.kind == Kind::kFree ? 3 : 2;
+      const auto& connect = session.connect_point_ids;
+      const bool is_connect = std::find(connect.begin(), connect.end(), point.id) != connect.end();
+      values[2] = point.kind == Kind::kFixed ? 1 : point.kind == Kind::kFree ? (is_connect ? 4 : 3) : 2;
     }
     if (id) *id = values[0];
     if (n_nodes) *n_nodes = values[1];

@@ -32,6 +32,9 @@ struct Session {
   /// Every line in ascending deck id (the object-query order): k >= 0 is model->lines()[k]
   /// (EI = 0), -1 - k is model->hermite_lines()[k] (finite EI).
   std::vector<int> lines_by_id;
+  /// Ids of the deck's `Connect` points: the model keeps Free and Connect as one kind, the
+  /// object query tells them apart (subtype 3 Free, 4 Connect).
+  std::vector<int> connect_point_ids;
   /// The aggregate route (a deck with finite-EI lines, docs/capi.md): the layout is the
   /// Coupled/Vessel points only, every Step must use the deck's dtM, still water only.
   bool aggregate{false};

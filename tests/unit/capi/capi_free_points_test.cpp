@@ -24,6 +24,16 @@ TEST(CapiFreePoints, ConnectPointRunsAndRestoresBitIdentically) {
   EXPECT_EQ(CableDyn_NPoints(h.get(), &s), 3);
   const int n = CableDyn_NCoupledDOF(h.get(), &s);
   EXPECT_EQ(n, 6);  // the two Fixed points; the Connect point is not the host's
+  // Object subtypes by the deck's word (the original's 1 Fixed, 2 Coupled, 3 Free, 4 Connect).
+  const auto subtype_of = [&](int index) {
+    int id = 0, nodes = 0, subtype = -1;
+    CableDyn_GetObjectInfo(h.get(), CD_C_OBJ_POINT, index, &id, &nodes, &subtype, &s);
+    EXPECT_EQ(s, CD_C_OK) << h.last_error();
+    return subtype;
+  };
+  EXPECT_EQ(subtype_of(0), 1);
+  EXPECT_EQ(subtype_of(1), 4);
+  EXPECT_EQ(subtype_of(2), 1);
   std::vector<double> q(n), v(n), a(n), loads(n);
   CableDyn_GetCoupledMotion(h.get(), q.data(), v.data(), a.data(), n, &s);
   // The Connect point hangs at its static balance: on the symmetry plane, below its guess's

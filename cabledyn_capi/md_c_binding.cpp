@@ -72,6 +72,13 @@ ChannelHeader Binding::init(const InitArguments& args) {
   settings.use = deck::DeckUse::kCoupled;
   deck::Deck deck = args.text_passed ? deck::parse_deck(args.deck, kTextDeckName, settings)
                                      : deck::read_deck(args.deck, settings);
+  if (deck.options.water_kin.value.kind == deck::WaterKinSpec::Kind::kSeaState)
+    throw InputError("deck line " + std::to_string(deck.options.water_kin.line), "WaterKin SEASTATE",
+                     std::string(wave_field_given_ ? "reads the SeaState wave field given by MD_C_SetWaveFieldData, "
+                                                   : "needs a SeaState wave field (MD_C_SetWaveFieldData), ") +
+                         "a Fortran object of OpenFAST's SeaState module that CableDyn's MD_C face cannot sample: "
+                         "run the deck in OpenFAST through the CableDyn module (openfast_glue/moordyn), which samples "
+                         "SeaState at the line nodes, or give the deck its own waves (WaterKin)");
   refuse_host_owned_features(deck);
   apply_host_environment(deck, args);
   model::ModelSpec spec = model::deck_to_spec(deck);

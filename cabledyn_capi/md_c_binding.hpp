@@ -57,6 +57,12 @@ class Binding {
   /// Releases the model.
   void end() noexcept;
 
+  /// MD_C_SetWaveFieldData: whether the host handed over a SeaState wave field (kept across
+  /// Init and End calls, as the binding's InitInp). The field itself is a Fortran object of
+  /// OpenFAST's SeaState module, which this library cannot read: a deck asking for it
+  /// (WaterKin SEASTATE) is refused by name at init, and otherwise it is not read.
+  void set_wave_field(const void* field) noexcept { wave_field_given_ = field != nullptr; }
+
   bool initialized() const noexcept { return session_ != nullptr; }
   std::size_t channel_count() const noexcept { return channels_.size(); }
   /// Messages of the model (notes and warnings), kept across Init calls.
@@ -74,6 +80,7 @@ class Binding {
   std::vector<bool> carried_;                 ///< per coupled block: moves with the node
   std::vector<Eigen::Vector3d> offsets_;      ///< per coupled block: platform-frame offset (m)
   int interp_order_{1};
+  bool wave_field_given_{false};
   double dt_{0.0};
   long long steps_{0};                        ///< UpdateStates calls that advanced time (N_Global)
   double previous_time_{0.0};                 ///< time of the latest UpdateStates (InputTimePrev)

@@ -192,6 +192,15 @@ void MD_C_CalcOutput(const double* time, const float positions[6], const float v
   });
 }
 
+void MD_C_SetWaveFieldData(const void* wave_field) {
+  try {
+    const std::lock_guard<std::mutex> lock(md_c::binding_mutex());
+    md_c::binding().set_wave_field(wave_field);
+  } catch (...) {
+    // The lock failed: the call has no status to report it in; the flag stays as it was.
+  }
+}
+
 void MD_C_End(int* err_stat, char* err_msg) {
   run("MD_C_End", err_stat, err_msg, [&](std::string&) {
     md_c::binding().end();

@@ -17,7 +17,7 @@ foreach(line IN LISTS lines)
     endif()
     # The core ABI, the MD_C face, then the MoorDyn face (MoorDyn2.h and object headers, v1 MoorDyn.h).
     string(REGEX REPLACE "@@CABLEDYN_1$" "" bare "${name}")
-    if(NOT bare MATCHES "^(CableDyn|MoorDyn)_[A-Za-z0-9_]+$" AND NOT bare MATCHES "^MD_C_(Init|UpdateStates|CalcOutput|End)$" AND NOT bare MATCHES
+    if(NOT bare MATCHES "^(CableDyn|MoorDyn)_[A-Za-z0-9_]+$" AND NOT bare MATCHES "^MD_C_(Init|UpdateStates|CalcOutput|End|SetWaveFieldData)$" AND NOT bare MATCHES
        "^(MoorDynInit|MoorDynStep|MoorDynClose|externalWaveKinInit|getWaveKinCoordinates|setWaveKin|GetFairTen|GetFASTtens|GetPointPos|GetPointForce|GetNodePos|AllOutput|SetDisableConsole|WaveNumber)$")
       message(FATAL_ERROR "libcabledyn exports a non-ABI symbol: ${name}")
     endif()

@@ -1,7 +1,7 @@
 /**
  * @file MoorDyn_C.h
  * @brief OpenFAST's MoorDyn C-binding face of libcabledyn: MD_C_Init, MD_C_UpdateStates,
- *        MD_C_CalcOutput and MD_C_End with the argument lists of OpenFAST's
+ *        MD_C_CalcOutput, MD_C_End and MD_C_SetWaveFieldData with the argument lists of OpenFAST's
  *        modules/moordyn/src/MoorDyn_C_Binding.f90 (ISO_C_BINDING), so a host written for
  *        that library (OpenFAST's pyOpenFAST.moordyn ctypes layer, a C program) runs CableDyn
  *        by loading libcabledyn instead. See docs/capi.md, "The OpenFAST MoorDyn C binding".
@@ -93,6 +93,15 @@ CABLEDYN_MD_C_API void MD_C_UpdateStates(const double *time, const double *time_
 CABLEDYN_MD_C_API void MD_C_CalcOutput(const double *time, const float positions[6], const float velocities[6],
                                        const float accelerations[6], float forces[6], float *outputs, int *err_stat,
                                        char *err_msg);
+
+/**
+ * OpenFAST's hand-over of a SeaState wave field (the c_ptr of SeaSt_C_GetWaveFieldPointer),
+ * called before MD_C_Init; no status, as in the binding. The field is a Fortran object of
+ * OpenFAST's SeaState module, which this library cannot sample: a deck asking for it
+ * (WaterKin SEASTATE) is refused by MD_C_Init with ErrID_Fatal and a message, and a deck that
+ * does not ask for it never reads it. NULL withdraws it.
+ */
+CABLEDYN_MD_C_API void MD_C_SetWaveFieldData(const void *wave_field);
 
 /** Releases the model. Without a model it does nothing and succeeds. */
 CABLEDYN_MD_C_API void MD_C_End(int *err_stat, char *err_msg);

@@ -10,7 +10,7 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 set(md_c_example "${PROJECT_SOURCE_DIR}/examples/oc3_spar_surge/oc3_spar_surge.dat")
 foreach(case surge_matches_core_abi rotation_matches_core_abi correction_is_bit_identical interp_orders
-             deck_path_and_text soft_nonconvergence_warns bad_calls)
+             deck_path_and_text soft_nonconvergence_warns bad_calls wave_field_handover)
   add_test(NAME md_c_face.${case}
     COMMAND md_c_face_test ${case} "${CABLEDYN_OC3_HOST_DECK}" "${md_c_example}"
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")

@@ -588,6 +588,49 @@ static void soft_nonconvergence_warns(const char *deck_text) {
   MD_C_End(&s.status, s.message);
 }
 
+/* MD_C_SetWaveFieldData: a deck that does not ask for SeaState kinematics never reads the
+ * field (loads bit-identical to a run without it); a deck that does (WaterKin SEASTATE) is
+ * refused by name, since the field is a Fortran object this library cannot sample. */
+static void wave_field_handover(const char *deck_text) {
+  static char names[MD_C_CHANNEL_BUFFER_LEN], units[MD_C_CHANNEL_BUFFER_LEN];
+  static const float zero[6] = {0, 0, 0, 0, 0, 0};
+  static const char option[] = "SEASTATE           WaterKin    - SeaState kinematics\n";
+  Status s;
+  float without[6], with[6], outputs[N_CHANNELS];
+  int n = 0, dummy_field = 0;
+  double t = 0.0;
+  const char *after_rho = strstr(deck_text, "rhoW");
+  const char *line_end = after_rho ? strchr(after_rho, '\n') : NULL;
+  char *sea_deck;
+  size_t head;
+  NodeInput in = node_input(0.0, false, 0.0);
+  CHECK(line_end != NULL, "the host deck has a rhoW line");
+  if (line_end == NULL) return;
+  md_init_text(deck_text, 1, zero, &n, names, units, &s);
+  ok(&s, "MD_C_Init");
+  MD_C_CalcOutput(&t, in.position, in.velocity, in.acceleration, without, outputs, &s.status, s.message);
+  ok(&s, "MD_C_CalcOutput");
+  MD_C_SetWaveFieldData(&dummy_field); /* never dereferenced */
+  md_init_text(deck_text, 1, zero, &n, names, units, &s);
+  ok(&s, "MD_C_Init with a wave field handed over");
+  MD_C_CalcOutput(&t, in.position, in.velocity, in.acceleration, with, outputs, &s.status, s.message);
+  ok(&s, "MD_C_CalcOutput with a wave field handed over");
+  CHECK(memcmp(without, with, sizeof with) == 0, "an unread wave field changed the loads");
+
+  head = (size_t)(line_end + 1 - deck_text);
+  sea_deck = malloc(strlen(deck_text) + sizeof option);
+  memcpy(sea_deck, deck_text, head);
+  memcpy(sea_deck + head, option, sizeof option - 1);
+  strcpy(sea_deck + head + sizeof option - 1, deck_text + head);
+  md_init_text(sea_deck, 1, zero, &n, names, units, &s);
+  expect_fatal(&s, "MD_C_Init", "WaterKin SEASTATE reads the SeaState wave field given by MD_C_SetWaveFieldData");
+  MD_C_SetWaveFieldData(NULL);
+  md_init_text(sea_deck, 1, zero, &n, names, units, &s);
+  expect_fatal(&s, "MD_C_Init", "needs a SeaState wave field");
+  free(sea_deck);
+  MD_C_End(&s.status, s.message);
+}
+
 int main(int argc, char **argv) {
   int length;
   char *deck_text;
@@ -608,6 +651,8 @@ int main(int argc, char **argv) {
     deck_path_and_text(argv[2], deck_text);
   else if (strcmp(argv[1], "soft_nonconvergence_warns") == 0)
     soft_nonconvergence_warns(deck_text);
+  else if (strcmp(argv[1], "wave_field_handover") == 0)
+    wave_field_handover(deck_text);
   else if (strcmp(argv[1], "bad_calls") == 0)
     bad_calls(argv[2], deck_text, argv[3]);
   else {

@@ -109,17 +109,17 @@ void coupled_loads(Session& session, double* loads) {
       if (blocks[end] >= 0)  // a free point's end load stays in the model
         for (int c = 0; c < 3; ++c) loads[3 * blocks[end] + c] += reaction[3 * end + c];
   }
-  // A bending cable gives its end force, -(f_int - f_ext) converged at the end (a function of
-  // the committed state, so a restored state gives the same load); its end node's inertia and
-  // any connection moment are not in the xyz layout.
+  // A bending cable gives its end reaction with its end node's inertia, at the committed
+  // state (so a restored state gives the same load); a connection moment is not in the xyz
+  // layout.
   for (std::size_t k = 0; k < model.hermite_lines().size(); ++k) {
-    const model::HermiteLineResult& cable = model.hermite_lines()[k];
+    const Eigen::Matrix<double, 6, 1> reaction = model.hermite_end_reactions(static_cast<int>(k));
     const model::HermiteLineSpec& spec = model.spec().hermite_lines[k];
     const int blocks[2] = {session.block_of_point[model.point_index(spec.end_a_point)],
                            session.block_of_point[model.point_index(spec.end_b_point)]};
     for (int end = 0; end < 2; ++end)
       if (blocks[end] >= 0)
-        for (int c = 0; c < 3; ++c) loads[3 * blocks[end] + c] += cable.end_force[3 * end + c];
+        for (int c = 0; c < 3; ++c) loads[3 * blocks[end] + c] += reaction[3 * end + c];
   }
   require_finite_output(loads, n, "coupled loads", "coupled_loads");
 }

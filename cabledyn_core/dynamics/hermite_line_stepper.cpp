@@ -570,9 +570,16 @@ Eigen::Matrix<double, 6, 1> HermiteLineStepper::end_node_reaction(const HermiteL
   return state.force.segment<6>(6 * node) + inertia.segment<6>(row);
 }
 
-Eigen::Matrix<double, 6, 1> HermiteLineStepper::end_reactions(const HermiteLineState& state) const {
+Eigen::Matrix<double, 6, 1> HermiteLineStepper::end_reactions(const HermiteLineState& state, double t) const {
+  line::HermiteStaticOptions options = load_options_;
+  options.time = t;
   Eigen::Matrix<double, 6, 1> out;
-  out << -end_node_reaction(state, 0).head<3>(), -end_node_reaction(state, 1).head<3>();
+  for (int end = 0; end < 2; ++end) {
+    const int element = end == 0 ? 0 : line_.element_count() - 1;
+    const int node = end == 0 ? 0 : line_.node_count() - 1;
+    const line::Vec12 inertia = line_.element_step_mass(state.q, element, options) * state.a.segment<12>(6 * element);
+    out.segment<3>(3 * end) = -(state.force.segment<3>(6 * node) + inertia.segment<3>(end == 0 ? 0 : 6));
+  }
   return out;
 }
 

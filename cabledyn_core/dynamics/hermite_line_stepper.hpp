@@ -115,8 +115,10 @@ class HermiteLineStepper {
                                const line::EndDirections* directions_next = nullptr);
 
   /// The force the line exerts on its two end supports, -(M a + r) at the end position DOFs
-  /// (with inertia), [A; B], N.
-  Eigen::Matrix<double, 6, 1> end_reactions(const HermiteLineState& state) const;
+  /// (with inertia), [A; B], N. M is the end elements' mass (structural and added) evaluated
+  /// at state.q and time t, so the result is a function of the state alone (a restored state
+  /// gives it bit for bit): the step's own mass was held at the step's start.
+  Eigen::Matrix<double, 6, 1> end_reactions(const HermiteLineState& state, double t) const;
   /// The line-end forces without the end nodes' inertia: -r at the end position DOFs.
   Eigen::Matrix<double, 6, 1> end_forces(const HermiteLineState& state) const;
 

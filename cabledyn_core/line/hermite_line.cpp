@@ -247,17 +247,18 @@ void HermiteLine::evaluate_dynamic(const Eigen::VectorXd& q, const Eigen::Vector
 void HermiteLine::step_masses(const Eigen::VectorXd& q, const HermiteStaticOptions& options,
                               std::vector<Mat12>& into) const {
   into.resize(element_count());
-  for (int e = 0; e < element_count(); ++e) {
-    into[e] = element_mass_[e];
-    if (!options.fluid) continue;
-    const HermiteElementData& element = elements_[e];
-    const Vec12 qe = element_dofs(q, e);
-    const auto points = hermite_hydro_points(qe, element.params.unstretched_length);
-    std::array<env::FluidSample, kHermiteHydroPoints> samples;
-    for (int g = 0; g < kHermiteHydroPoints; ++g) samples[g] = options.fluid->sample(points[g], options.time);
-    into[e] += hermite_added_mass(element.hydro, environment_.water_density, element.params.unstretched_length, qe,
-                                  samples);
-  }
+  for (int e = 0; e < element_count(); ++e) into[e] = element_step_mass(q, e, options);
+}
+
+Mat12 HermiteLine::element_step_mass(const Eigen::VectorXd& q, int e, const HermiteStaticOptions& options) const {
+  if (!options.fluid) return element_mass_[e];
+  const HermiteElementData& element = elements_[e];
+  const Vec12 qe = element_dofs(q, e);
+  const auto points = hermite_hydro_points(qe, element.params.unstretched_length);
+  std::array<env::FluidSample, kHermiteHydroPoints> samples;
+  for (int g = 0; g < kHermiteHydroPoints; ++g) samples[g] = options.fluid->sample(points[g], options.time);
+  return element_mass_[e] +
+         hermite_added_mass(element.hydro, environment_.water_density, element.params.unstretched_length, qe, samples);
 }
 
 std::array<double, 3> HermiteLine::surface_at(const Vec12& qe, int e, const HermiteStaticOptions& options) const {

@@ -138,6 +138,8 @@ class HermiteLine {
   /// block per element (resized once).
   void step_masses(const Eigen::VectorXd& q, const HermiteStaticOptions& options,
                    std::vector<Mat12>& into) const;
+  /// One element's block of step_masses.
+  Mat12 element_step_mass(const Eigen::VectorXd& q, int e, const HermiteStaticOptions& options) const;
   /// The buoyancy recovery of element e at q with the surface that options give (its load on
   /// the element's vertical DOFs, tangent and potential, unscaled by load_factor).
   WaterlineRecovery element_waterline(const Eigen::VectorXd& q, int e, const HermiteStaticOptions& options) const;

@@ -287,6 +287,11 @@ void Model::refresh_hermite_results() {
   }
 }
 
+Eigen::Matrix<double, 6, 1> Model::hermite_end_reactions(int k) const {
+  const HermiteRuntime& runtime = *hermite_.at(k);
+  return runtime.stepper->end_reactions(runtime.committed, time_);
+}
+
 Model::HermiteMemory Model::hermite_memory(int k) const {
   const HermiteRuntime& runtime = *hermite_.at(k);
   return {runtime.committed, runtime.end_force, runtime.end_moment};

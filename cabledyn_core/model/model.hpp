@@ -248,6 +248,10 @@ class Model {
     Eigen::Matrix<double, 6, 1> end_moment{Eigen::Matrix<double, 6, 1>::Zero()};
   };
   HermiteMemory hermite_memory(int k) const;
+  /// The force bending cable k exerts on its end supports with its end nodes' inertia,
+  /// [A; B], N, at the committed state (HermiteLineStepper::end_reactions); the C ABI's
+  /// coupled load. HermiteLineResult::end_force is the same without the inertia.
+  Eigen::Matrix<double, 6, 1> hermite_end_reactions(int k) const;
   /// Sets it back (sizes checked by the caller against hermite_memory()); refresh() after it.
   void set_hermite_memory(int k, const HermiteMemory& memory);
   /// The host's fluid at the points (C ABI CableDyn_UpdatePointFluidFields): with density > 0

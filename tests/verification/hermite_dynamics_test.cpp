@@ -319,3 +319,43 @@ TEST(HermiteDynamics, TensileAuditRejectsOrReportsACompressedSpan) {
 
 }  // namespace
 }  // namespace cabledyn
+
+namespace cabledyn {
+namespace {
+
+TEST(HermiteDynamics, EndReactionCarriesHalfTheEndElementsMassInRigidTranslation) {
+  // A straight, unstretched, weightless cable translating rigidly with acceleration a0 (every
+  // position DOF accelerates by a0, every tangent stays): the residual is zero, so the end
+  // reaction is the end node's inertia alone. The consistent cubic-Hermite mass gives each end
+  // node int N1 ds = L_e / 2 of the end element (13/35 + 9/70 of m L_e), and the added mass
+  // rho Ca_n A (I - t t^T) acts on the normal part the same way (Ca_t = 0): closed form
+  // -(L_e / 2) [rho_A a0 + rho Ca_n A (a0 - (a0 . t) t)].
+  Beam beam;
+  beam.ca_normal = 1.0;
+  const line::HermiteLine line = beam.make();
+  const env::StillWater water;  // added mass on, no current
+  dynamics::HermiteLineStepper stepper(line, dynamics::GeneralisedAlpha::from_rho_inf(0.4), {}, &water);
+  const Vector3d a0(0.3, -0.2, 0.5), t(1.0, 0.0, 0.0);
+  dynamics::HermiteLineState state;
+  state.q.setZero(line.dof_count());
+  state.v.setZero(line.dof_count());
+  state.a.setZero(line.dof_count());
+  state.force.setZero(line.dof_count());
+  for (int i = 0; i < line.node_count(); ++i) {
+    state.q.segment<3>(6 * i) = Vector3d(line.node_arc_length()[i], 0.0, -20.0);
+    state.q.segment<3>(6 * i + 3) = t;
+    state.a.segment<3>(6 * i) = a0;
+  }
+  const double half = 0.5 * beam.length / beam.elements;
+  const double area = 0.25 * kPi * beam.diameter * beam.diameter;
+  const Vector3d normal = a0 - a0.dot(t) * t;
+  const Vector3d expected = -half * (beam.mass_per_length() * a0 + env::Environment{}.water_density * beam.ca_normal * area * normal);
+  const Eigen::Matrix<double, 6, 1> reaction = stepper.end_reactions(state, 0.0);
+  EXPECT_LT((reaction.head<3>() - expected).norm(), 1e-9 * expected.norm()) << reaction.transpose();
+  EXPECT_LT((reaction.tail<3>() - expected).norm(), 1e-9 * expected.norm()) << reaction.transpose();
+  // Without the inertia the end force is the (zero) residual's.
+  EXPECT_EQ(stepper.end_forces(state).norm(), 0.0);
+}
+
+}  // namespace
+}  // namespace cabledyn

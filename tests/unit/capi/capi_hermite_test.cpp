@@ -159,7 +159,7 @@ TEST(CapiHermite, LoadsEqualTheCoreModelsCoupledPointLoadsUnderPrescribedMotion)
   const int coupled[2] = {core.point_index(1), core.point_index(3)};
 
   std::vector<double> loads(6);
-  double worst = 0.0, scale = 0.0;
+  double worst = 0.0, scale = 0.0, inertia = 0.0;
   for (int k = 1; k <= 100; ++k) {
     host.at(k * kDt);
     bool converged = false, stalled = false;
@@ -193,17 +193,22 @@ TEST(CapiHermite, LoadsEqualTheCoreModelsCoupledPointLoadsUnderPrescribedMotion)
       add(core.point_index(core.spec().lines[l].end_b_point), reaction.data() + 3);
     }
     for (std::size_t c = 0; c < core.hermite_lines().size(); ++c) {
-      const auto& force = core.hermite_lines()[c].end_force;
+      const auto force = core.hermite_end_reactions(static_cast<int>(c));
       add(core.point_index(core.spec().hermite_lines[c].end_a_point), force.data());
       add(core.point_index(core.spec().hermite_lines[c].end_b_point), force.data() + 3);
+      // The end inertia is in: the host's load differs from the cable's end force (FairTen's)
+      // by the end node's M a, which this motion makes non-zero.
+      inertia = std::max(inertia, (force - core.hermite_lines()[c].end_force).head<3>().norm());
     }
     for (int i = 0; i < 6; ++i) {
       worst = std::max(worst, std::abs(loads[i] - expected[i]));
       scale = std::max(scale, std::abs(expected[i]));
     }
   }
-  std::printf("aggregate route: largest load difference to the core %.3g N of %.6g N\n", worst, scale);
+  std::printf("aggregate route: largest load difference to the core %.3g N of %.6g N; cable end inertia up to %.3g N\n",
+              worst, scale, inertia);
   EXPECT_LE(worst, 1e-12 * scale);
+  EXPECT_GT(inertia, 1e-6 * scale);
   EXPECT_GT(scale, 1e3);
 }
 

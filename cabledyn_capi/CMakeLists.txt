@@ -18,6 +18,7 @@ add_library(cabledyn SHARED
   moordyn_lines.cpp
   moordyn_line_setters.cpp
   moordyn_points.cpp
+  moordyn_coupled_layout.cpp
   moordyn_bodies_rods.cpp
   moordyn_state.cpp
   moordyn_waves.cpp

@@ -34,7 +34,8 @@ std::string path_argument(const char* text, int length, const char* function) {
 
 // Deck content the C ABI cannot run (docs/capi.md "CableDyn_InitDeck"): the host owns the
 // motion and the waves. Shared with the MoorDyn face (capi_session.hpp).
-void cabledyn::capi::refuse_host_owned_features(const cabledyn::deck::Deck& deck, bool host_sets_controls) {
+void cabledyn::capi::refuse_host_owned_features(const cabledyn::deck::Deck& deck, bool host_sets_controls,
+                                                 bool face_moves_coupled_bodies) {
   const auto& options = deck.options;
   if (options.motion_file.value)
     throw InputError("deck line " + std::to_string(options.motion_file.line), "motionFile",
@@ -58,10 +59,18 @@ void cabledyn::capi::refuse_host_owned_features(const cabledyn::deck::Deck& deck
       throw InputError("deck line " + std::to_string(point.line), "POINTS type \"" + point.type_as_written + "\"",
                        "is not supported through the C ABI (FAST.Farm turbine points run in the OpenFAST module)");
   }
-  // Prescribed bodies and the standalone vessel need a 6-DOF host motion the ABI does not carry yet.
-  if (!deck.bodies.empty())
-    throw InputError("deck line " + std::to_string(deck.bodies.front().line), "BODIES",
-                     "is not supported through the C ABI in this build (bodies need a 6-DOF host motion)");
+  // Prescribed bodies and the standalone vessel need a 6-DOF host motion the ABI does not carry
+  // yet; the MoorDyn face carries Coupled bodies (its 6-entry coupled blocks) and nothing else.
+  for (const cabledyn::deck::Body& body : deck.bodies) {
+    if (!face_moves_coupled_bodies)
+      throw InputError("deck line " + std::to_string(body.line), "BODIES",
+                       "is not supported through the C ABI in this build (bodies need a 6-DOF host motion)");
+    if (body.kind != cabledyn::deck::BodyKind::kCoupled)
+      throw InputError("deck line " + std::to_string(body.line),
+                       "BODIES " + std::to_string(body.id) + " type \"" + body.type_as_written + "\"",
+                       "is not supported through the MoorDyn face (only Coupled/Vessel bodies: free and "
+                       "CoupledPinned bodies need rigid-body dynamics, which are not built)");
+  }
   if (options.vessel_motion.value || options.vessel_rao.value)
     throw InputError("deck line " + std::to_string(std::max(options.vessel_motion.line, options.vessel_rao.line)),
                      "vesselMotion/vesselRAO", "is not supported through the C ABI: the host prescribes the motion");

@@ -53,8 +53,10 @@ struct Session {
 
 /// Throws InputError naming the deck line for deck content no host-coupled face runs (the
 /// host owns the motion and the sea clock; line failure, control, turbines, bodies, vessels).
-/// Defined in capi_init.cpp; the MoorDyn face applies the same rules.
-void refuse_host_owned_features(const deck::Deck& deck, bool host_sets_controls = false);
+/// Defined in capi_init.cpp; the MoorDyn face applies the same rules, except that it moves
+/// Coupled bodies (face_moves_coupled_bodies: every other body kind is still refused by name).
+void refuse_host_owned_features(const deck::Deck& deck, bool host_sets_controls = false,
+                                bool face_moves_coupled_bodies = false);
 
 /// A session over a model whose statics and initial accelerations are solved: host motion
 /// activated at the points' positions, soft non-convergence committed, layout built.

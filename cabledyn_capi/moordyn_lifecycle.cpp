@@ -30,17 +30,6 @@ void require_finite_values(const double* data, unsigned count, const char* funct
                        cabledyn::format_value(data[k]));
 }
 
-// The forces of the lines on the coupled points (N), MoorDyn's layout.
-void coupled_forces(System& system, double* f) {
-  cabledyn::capi::Session& session = *system.session;
-  std::vector<double> all(static_cast<std::size_t>(session.coupled_dof_count()), 0.0);
-  cabledyn::capi::coupled_loads(session, all.data());
-  for (std::size_t b = 0; b < system.coupled_points.size(); ++b) {
-    const int block = session.block_of_point[system.coupled_points[b]];
-    for (int c = 0; c < 3; ++c) f[3 * b + c] = block < 0 ? 0.0 : all[3 * block + c];
-  }
-}
-
 }  // namespace
 
 // Statics with the coupled points at x, dynamics started with them moving at xd. Atomic: the
@@ -59,14 +48,7 @@ int cabledyn::moordyn_face::initialize_system(System& system, const double* x, c
     std::vector<Eigen::Vector3d> positions;
     for (const auto& point : model->spec().points) positions.push_back(point.position);
     model->host_motion().activate(positions);
-    for (std::size_t b = 0; b < system.coupled_points.size(); ++b) {
-      cabledyn::dynamics::EndMotion motion;
-      for (int c = 0; c < 3; ++c) {
-        motion.position[c] = x[3 * b + c];
-        motion.velocity[c] = xd ? xd[3 * b + c] : 0.0;
-      }
-      model->host_motion().set_current(static_cast<std::size_t>(system.coupled_points[b]), motion);
-    }
+    face::set_coupled_current(system, *model, x, xd);
     model->set_commit_unconverged(true);
     model->solve_statics();
     model->start_dynamics();
@@ -76,6 +58,11 @@ int cabledyn::moordyn_face::initialize_system(System& system, const double* x, c
     throw;
   }
   system.session = cabledyn::capi::make_session(std::move(model));
+  for (std::size_t b = 0; b < system.coupled_bodies.size(); ++b)
+    for (int c = 0; c < 6; ++c) {
+      system.coupled_bodies[b].x[c] = x[6 * b + c];
+      system.coupled_bodies[b].xd[c] = xd ? xd[6 * b + c] : 0.0;
+    }
   system.logger.write(MOORDYN_MSG_LEVEL, std::string(function) + ": static equilibrium solved, dynamics started");
   return MOORDYN_SUCCESS;
 }
@@ -91,7 +78,7 @@ int step(System& system, const double* x, const double* xd, double* f, double* t
   if (n > 0) face::require_pointer(f, function, "f");
   if (!std::isfinite(*dt)) throw InputError(function, "dt", "is not finite", cabledyn::format_value(*dt));
   if (*dt <= 0.0) {
-    coupled_forces(system, f);
+    face::coupled_loads(system, f);
     return MOORDYN_SUCCESS;
   }
   if (n > 0) {
@@ -106,26 +93,14 @@ int step(System& system, const double* x, const double* xd, double* f, double* t
   const int count = std::max(1, static_cast<int>(std::ceil(interval / system.dt_max - 1e-9)));
   // The coupled velocities of the previous call are the committed ones (Init set them to its
   // xd, each Step to its own): the change of xd over the call gives the acceleration.
-  std::vector<double> previous_xd(n);
-  for (std::size_t b = 0; b < system.coupled_points.size(); ++b)
-    for (int c = 0; c < 3; ++c)
-      previous_xd[3 * b + c] =
-          model.host_motion().current(static_cast<std::size_t>(system.coupled_points[b])).velocity[c];
+  std::vector<double> previous_x(n), previous_xd(n);
+  face::committed_coupled_state(system, previous_x.data(), previous_xd.data());
   const std::vector<std::uint8_t> before = cabledyn::model::save_state(model);
   try {
     double elapsed = 0.0;
     for (int s = 1; s <= count; ++s) {
       const double tau = s == count ? interval : interval * s / count;
-      for (std::size_t b = 0; b < system.coupled_points.size(); ++b) {
-        cabledyn::dynamics::EndMotion motion;
-        for (int c = 0; c < 3; ++c) {
-          const std::size_t k = 3 * b + c;
-          motion.position[c] = x[k] + xd[k] * tau;
-          motion.velocity[c] = xd[k];
-          motion.acceleration[c] = (xd[k] - previous_xd[k]) / interval;
-        }
-        model.host_motion().set_target(static_cast<std::size_t>(system.coupled_points[b]), motion);
-      }
+      face::set_coupled_targets(system, model, x, xd, previous_xd.data(), tau, interval);
       model.advance(tau - elapsed);
       elapsed = tau;
       if (!model.last_step_converged())
@@ -133,10 +108,21 @@ int step(System& system, const double* x, const double* xd, double* f, double* t
                                                    cabledyn::format_value(model.time()) +
                                                    " s: the step did not converge; its best iterate was kept");
     }
-    coupled_forces(system, f);
+    // The bodies end the call where MoorDyn's do: x + xd dt, moving at xd.
+    for (std::size_t b = 0; b < system.coupled_bodies.size(); ++b)
+      for (int c = 0; c < 6; ++c) {
+        system.coupled_bodies[b].x[c] = x[6 * b + c] + xd[6 * b + c] * interval;
+        system.coupled_bodies[b].xd[c] = xd[6 * b + c];
+      }
+    face::coupled_loads(system, f);
   } catch (...) {
     model.host_motion().discard_targets();
     cabledyn::model::restore_state(model, before);
+    for (std::size_t b = 0; b < system.coupled_bodies.size(); ++b)
+      for (int c = 0; c < 6; ++c) {
+        system.coupled_bodies[b].x[c] = previous_x[6 * b + c];
+        system.coupled_bodies[b].xd[c] = previous_xd[6 * b + c];
+      }
     throw;
   }
   face::republish_external_nodes(system);

@@ -39,16 +39,7 @@ int count_call(MoorDyn system, unsigned* n, const char* function, auto&& count) 
 extern "C" {
 
 // ---- counts and handles ----
-int MoorDyn_GetNumberBodies(MoorDyn system, unsigned int* n) {
-  return count_call(system, n, "MoorDyn_GetNumberBodies", [](System&) { return 0u; });
-}
-MoorDynBody MoorDyn_GetBody(MoorDyn system, unsigned int b) {
-  face::system_entry(system, "MoorDyn_GetBody", [&](System& s) {
-    return face::refuse(&s, "MoorDyn_GetBody", "there is no body " + std::to_string(b) + " (the system has 0)",
-                        MOORDYN_INVALID_VALUE);
-  });
-  return nullptr;
-}
+// MoorDyn_GetNumberBodies and MoorDyn_GetBody: moordyn_bodies_rods.cpp.
 int MoorDyn_GetNumberRods(MoorDyn system, unsigned int* n) {
   return count_call(system, n, "MoorDyn_GetNumberRods", [](System&) { return 0u; });
 }

@@ -48,7 +48,7 @@ const model::Model& System::model() const {
 }
 
 std::unique_ptr<model::Model> build_model(System& system) {
-  model::ModelSpec spec = system.spec;
+  model::ModelSpec spec = host_driven_spec(system);
   if (system.no_ic) spec.points_at_deck_position = true;
   auto model = std::make_unique<model::Model>(std::move(spec), &system.messages);
   // The lines' dynamics read the host's samples, which are then committed state (in the record).
@@ -70,8 +70,9 @@ std::unique_ptr<System> create_system(const std::string& path) {
   deck::ParseSettings settings;
   settings.use = deck::DeckUse::kCoupled;
   const deck::Deck deck = deck::read_deck(path, settings);
-  capi::refuse_host_owned_features(deck);
+  capi::refuse_host_owned_features(deck, false, true);
   system->spec = model::deck_to_spec(deck);
+  collect_coupled_bodies(*system, deck);
   // Save/Load and Deserialize restore a state: every bending-cable step from its committed
   // state alone (no factor kept from the step before), so a restored run is bit-identical.
   system->spec.hermite.reuse_factor_across_steps = false;
@@ -79,7 +80,11 @@ std::unique_ptr<System> create_system(const std::string& path) {
   system->pending = build_model(*system);
   std::vector<io::ChannelToken> tokens;
   for (const auto& channel : deck.outputs) tokens.push_back({channel.name, channel.line});
-  model::require_evaluable(io::parse_channels(tokens, model::output_catalog(*system->pending)));
+  // The face writes no output file: the channels are only checked, the Coupled bodies' (which
+  // the face, not the model, carries) included.
+  io::OutputCatalog catalog = model::output_catalog(*system->pending);
+  for (const CoupledBody& body : system->coupled_bodies) catalog.body_ids.push_back(body.id);
+  model::require_evaluable(io::parse_channels(tokens, catalog));
 
   for (const model::LineSpec& line : system->spec.lines) {
     bool swapped = false;
@@ -94,6 +99,8 @@ std::unique_ptr<System> create_system(const std::string& path) {
     system->lines.push_back({ObjectHandle::Kind::kLine, raw, static_cast<int>(l)});
   for (std::size_t k = 0; k < points.size(); ++k)
     system->points.push_back({ObjectHandle::Kind::kPoint, raw, static_cast<int>(k)});
+  for (std::size_t b = 0; b < system->coupled_bodies.size(); ++b)
+    system->bodies.push_back({ObjectHandle::Kind::kBody, raw, static_cast<int>(b)});
   system->waves.system = raw;
   system->seafloor.system = raw;
   return system;
@@ -102,7 +109,7 @@ std::unique_ptr<System> create_system(const std::string& path) {
 void register_system(System* system) {
   std::lock_guard lock(registry().mutex);
   registry().systems[system] = system;
-  for (auto* list : {&system->lines, &system->points})
+  for (auto* list : {&system->lines, &system->points, &system->bodies})
     for (ObjectHandle& object : *list) registry().objects[&object] = &object;
   registry().objects[&system->waves] = &system->waves;
   registry().objects[&system->seafloor] = &system->seafloor;
@@ -115,7 +122,7 @@ System* unregister_system(void* raw) noexcept {
     if (found == registry().systems.end()) return nullptr;
     System* system = found->second;
     registry().systems.erase(found);
-    for (auto* list : {&system->lines, &system->points})
+    for (auto* list : {&system->lines, &system->points, &system->bodies})
       for (ObjectHandle& object : *list) registry().objects.erase(&object);
     registry().objects.erase(&system->waves);
     registry().objects.erase(&system->seafloor);

@@ -1,7 +1,8 @@
 // What a MoorDyn handle points to (the MoorDyn v2 face, include/cabledyn/moordyn/): the deck's
-// model before MoorDyn_Init and the capi::Session after it, MoorDyn's coupled layout (Coupled
-// and Vessel points only, POINTS order), the deck's end order of each line, the logger and
-// the object handles. Plain C++; the extern "C" functions are in moordyn_*.cpp.
+// model before MoorDyn_Init and the capi::Session after it, MoorDyn's coupled layout (the
+// Coupled bodies, 6 entries each in BODIES order, then the Coupled and Vessel points, 3 each
+// in POINTS order), the deck's end order of each line, the logger and the object handles.
+// Plain C++; the extern "C" functions are in moordyn_*.cpp.
 #pragma once
 
 #include <fstream>
@@ -10,8 +11,11 @@
 #include <utility>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "cabledyn/moordyn/MoorDyn2.h"
 #include "cabledyn_core/base/message_sink.hpp"
+#include "cabledyn_core/deck/deck.hpp"
 #include "cabledyn_core/env/host_fluid.hpp"
 #include "cabledyn_core/model/model.hpp"
 #include "capi_session.hpp"
@@ -23,7 +27,7 @@ struct System;
 /// The object a MoorDynLine / MoorDynPoint / MoorDynWaves / MoorDynSeafloor points to: its
 /// system and its index (model line or point index). Owned by the system.
 struct ObjectHandle {
-  enum class Kind { kLine, kPoint, kWaves, kSeafloor };
+  enum class Kind { kLine, kPoint, kWaves, kSeafloor, kBody };
   Kind kind{Kind::kLine};
   System* system{nullptr};
   int index{0};
@@ -37,6 +41,23 @@ class Logger {
   int verbosity{MOORDYN_MSG_LEVEL};
   int log_level{MOORDYN_MSG_LEVEL};
   std::ofstream file;
+};
+
+/// A MoorDyn `Coupled` body (moordyn_coupled_layout.cpp): the host moves it with 6 entries of
+/// x and xd (x y z, m, and MoorDyn's angles rx ry rz, rad, R = Rx(rx) Ry(ry) Rz(rz); xd: the velocity
+/// and the angular velocity in global axes) and takes 6 loads (force, and moment about the
+/// reference point). The model carries its points as Coupled points the face moves rigidly
+/// (x = r + R p, v = v_r + w x R p), so their state is in the checkpoint record.
+struct CoupledBody {
+  using Vector6d = Eigen::Matrix<double, 6, 1>;
+  int id{0};
+  int deck_line{0};
+  Vector6d deck_pose{Vector6d::Zero()};  ///< X0 Y0 Z0 (m), r0 p0 y0 (rad)
+  std::vector<int> points;               ///< model point indices it carries, POINTS order
+  std::vector<Eigen::Vector3d> offsets;  ///< each point's body-frame offset p, m
+  /// The host's committed state at the model time (before Init: the deck pose at rest): the
+  /// pose, angles as integrated (x + xd t, not wrapped), and xd.
+  Vector6d x{Vector6d::Zero()}, xd{Vector6d::Zero()};
 };
 
 struct System {
@@ -54,9 +75,11 @@ struct System {
   /// Per model line: true when the deck wrote it anchor first, so the deck's AttachA is the
   /// core's End B and MoorDyn's node i is the core's node N - i.
   std::vector<bool> line_swapped;
-  /// MoorDyn's coupled layout: the index of each Coupled/Vessel point, in POINTS order.
+  /// MoorDyn's coupled layout: the Coupled bodies (first, BODIES order), then the index of
+  /// each Coupled/Vessel point, in POINTS order.
+  std::vector<CoupledBody> coupled_bodies;
   std::vector<int> coupled_points;
-  std::vector<ObjectHandle> lines, points;  // sized once at creation: their addresses are the handles
+  std::vector<ObjectHandle> lines, points, bodies;  // sized once at creation: their addresses are the handles
   ObjectHandle waves{ObjectHandle::Kind::kWaves}, seafloor{ObjectHandle::Kind::kSeafloor};
   /// Host-sampled fluid at the line nodes (MoorDyn_ExternalWaveKinInit), or null; the first
   /// sampling index of each line.
@@ -73,14 +96,41 @@ struct System {
   /// left the system without one.
   model::Model& model() { return const_cast<model::Model&>(std::as_const(*this).model()); }
   const model::Model& model() const;
-  unsigned coupled_dof() const noexcept { return 3u * static_cast<unsigned>(coupled_points.size()); }
+  unsigned coupled_dof() const noexcept {
+    return 6u * static_cast<unsigned>(coupled_bodies.size()) + 3u * static_cast<unsigned>(coupled_points.size());
+  }
+  /// Where the Coupled/Vessel points start in x, xd and f.
+  unsigned first_point_dof() const noexcept { return 6u * static_cast<unsigned>(coupled_bodies.size()); }
 };
 
 /// Creates a system from a deck path (InputError / DeckError on failure).
 std::unique_ptr<System> create_system(const std::string& path);
 /// Rebuilds the system's model from its spec (statics not solved), wiring the host fluid
-/// field when there is one.
+/// field when there is one. The Coupled bodies' points become Coupled points at their deck
+/// pose (host_driven_spec).
 std::unique_ptr<model::Model> build_model(System& system);
+/// The spec the model runs: system.spec with each Coupled body's points made Coupled points at
+/// r0 + R0 p and the body itself left to the face. moordyn_coupled_layout.cpp.
+model::ModelSpec host_driven_spec(const System& system);
+/// Collects the deck's Coupled bodies and their points into system.coupled_bodies; refuses by
+/// name what the face cannot carry (a bending cable restrained at a body point).
+/// moordyn_coupled_layout.cpp.
+void collect_coupled_bodies(System& system, const deck::Deck& deck);
+
+/// The committed coupled state in MoorDyn's layout (x, xd of coupled_dof() entries).
+void committed_coupled_state(const System& system, double* x, double* xd);
+/// Sets the committed motion of the coupled points (the bodies' points included) from x and
+/// xd (NULL: at rest), as MoorDyn_Init does, and the bodies' committed state.
+void set_coupled_current(System& system, model::Model& model, const double* x, const double* xd);
+/// Sets the step targets at tau (s) into a step of length interval from the start-of-step x,
+/// xd (moved linearly) and the committed velocities previous_xd (coupled_dof() entries).
+void set_coupled_targets(const System& system, model::Model& model, const double* x, const double* xd,
+                         const double* previous_xd, double tau, double interval);
+/// The loads f in MoorDyn's layout at the committed state: each body's force and moment about
+/// its reference point, then each point's force.
+void coupled_loads(System& system, double* f);
+/// The force and moment of body b at the committed state (N, N m about its reference point).
+CoupledBody::Vector6d body_loads(System& system, std::size_t b);
 
 /// MoorDyn_Init: statics with the coupled points at x, dynamics started with them moving at
 /// xd (NULL: at rest). Atomic. moordyn_lifecycle.cpp.

@@ -47,12 +47,7 @@ int external_init(System& s, unsigned* n) {
     if (s.initialized()) {
       // Re-initialise at the current coupled state with the lines reading the host field.
       std::vector<double> x(s.coupled_dof()), xd(s.coupled_dof());
-      for (std::size_t b = 0; b < s.coupled_points.size(); ++b)
-        for (int c = 0; c < 3; ++c) {
-          const auto& motion = s.model().host_motion().current(static_cast<std::size_t>(s.coupled_points[b]));
-          x[3 * b + c] = motion.position[c];
-          xd[3 * b + c] = motion.velocity[c];
-        }
+      face::committed_coupled_state(s, x.data(), xd.data());
       try {
         face::initialize_system(s, x.data(), xd.data(), function, s.no_ic);
       } catch (...) {

@@ -26,9 +26,22 @@ add_test(NAME moordyn_face.c_host_matches_the_core
 set_tests_properties(moordyn_face.c_host_matches_the_core PROPERTIES
   FIXTURES_REQUIRED moordyn_lines_reference LABELS unit)
 
+# A C99 host of a Coupled body (MoorDyn's example/body.txt): the body getters against Step's f
+# and the closed-form fairlead positions.
+add_executable(moordyn_body_host moordyn_body_host.c)
+target_include_directories(moordyn_body_host PRIVATE "${PROJECT_SOURCE_DIR}/include/cabledyn/moordyn")
+target_link_libraries(moordyn_body_host PRIVATE cabledyn m)
+set_target_properties(moordyn_body_host PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(moordyn_body_host PRIVATE -Wall -Wextra -pedantic -Werror)
+add_test(NAME moordyn_face.c_host_drives_a_coupled_body
+  COMMAND moordyn_body_host "${MOORDYN_DECKS}/../../example/body.txt")
+set_tests_properties(moordyn_face.c_host_drives_a_coupled_body PROPERTIES LABELS unit)
+
 file(GLOB face_test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
 add_executable(cabledyn_moordyn_face_tests ${face_test_sources})
 target_link_libraries(cabledyn_moordyn_face_tests PRIVATE cabledyn GTest::gtest GTest::gtest_main)
+# support/scratch_dir.hpp: a scratch folder per test process (the body tests write decks).
+target_include_directories(cabledyn_moordyn_face_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests")
 target_compile_definitions(cabledyn_moordyn_face_tests PRIVATE MOORDYN_DECKS="${MOORDYN_DECKS}")
 cabledyn_set_warnings(cabledyn_moordyn_face_tests)
 gtest_discover_tests(cabledyn_moordyn_face_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

@@ -87,7 +87,8 @@ int MoorDyn_GetFASTtens(MoorDyn system, const int* numLines, float FairHTen[], f
       face::require_pointer(AnchVTen, function, "AnchVTen");
     }
     for (int l = 0; l < *numLines; ++l) {
-      const Eigen::Vector3d fair = end_force(s, l, 1), anchor = end_force(s, l, 0);
+      const LineView line = line_view(s, l);  // EI = 0 or bending, deck order
+      const Eigen::Vector3d fair = end_force(line, 1), anchor = end_force(line, 0);
       FairHTen[l] = static_cast<float>(fair.head<2>().norm());
       FairVTen[l] = static_cast<float>(-fair.z());
       AnchHTen[l] = static_cast<float>(anchor.head<2>().norm());

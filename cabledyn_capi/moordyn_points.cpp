@@ -1,5 +1,8 @@
-// The MoorDyn face's point getters (Point.h).
+// The MoorDyn face's point getters (Point.h); a point's attached lines are both kinds, in
+// MoorDyn's (deck LINES) order.
 #include <string>
+
+#include "cabledyn_core/model/node_loads.hpp"
 
 #include "moordyn_objects.hpp"
 
@@ -52,15 +55,40 @@ int MoorDyn_GetPointForce(MoorDynPoint point, double f[3]) {
   });
 }
 int MoorDyn_GetPointM(MoorDynPoint point, double m[3][3]) {
-  (void)m;
-  return not_built(point, Kind::kPoint, "MoorDyn_GetPointM", "a point's mass matrix with its lines' end masses");
+  const char* const function = "MoorDyn_GetPointM";
+  return point_call(point, function, [&](System& s, int k) {
+    face::require_pointer(m, function, "m");
+    face::require_initialized(s, function);
+    const cabledyn::model::PointSpec& spec = s.spec.points[k];
+    // MoorDyn's Point::getM: the point's mass and added mass, plus the lumped mass of every
+    // attached line's end node.
+    const double added = spec.params.volume * s.spec.environment.water_density * spec.params.added_mass_coefficient;
+    Eigen::Matrix3d mass = (spec.params.mass + added) * Eigen::Matrix3d::Identity();
+    for (int l = 0; l < static_cast<int>(s.lines.size()); ++l)
+      for (int deck_end = 0; deck_end < 2; ++deck_end) {
+        if (attached_point(s, l, deck_end) != spec.id) continue;
+        const LineView line = line_view(s, l);
+        if (line.ref.bending)
+          return face::refuse(&s, function,
+                              "point " + std::to_string(spec.id) + " holds bending cable " + std::to_string(line.id) +
+                                  " (EI > 0), whose end-node mass is not given",
+                              MOORDYN_NON_IMPLEMENTED);
+        const bool core_end_b = (deck_end == 1) != line.swapped;
+        const int node = core_end_b ? static_cast<int>(line.segments) : 0;
+        mass += cabledyn::model::committed_node_loads(s.model(), line.ref.index).mass[node];
+      }
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) m[r][c] = mass(r, c);
+    return MOORDYN_SUCCESS;
+  });
 }
 int MoorDyn_GetPointNAttached(MoorDynPoint point, unsigned int* n) {
   return point_call(point, "MoorDyn_GetPointNAttached", [&](System& s, int k) {
     face::require_pointer(n, "MoorDyn_GetPointNAttached", "n");
     const int id = s.spec.points[k].id;
     unsigned count = 0;
-    for (const auto& line : s.spec.lines) count += (line.end_a_point == id) + (line.end_b_point == id);
+    for (int l = 0; l < static_cast<int>(s.lines.size()); ++l)
+      count += (attached_point(s, l, 0) == id) + (attached_point(s, l, 1) == id);
     *n = count;
     return MOORDYN_SUCCESS;
   });
@@ -72,13 +100,13 @@ int MoorDyn_GetPointAttached(MoorDynPoint point, unsigned int i, MoorDynLine* l,
     face::require_pointer(e, function, "e");
     const int id = s.spec.points[k].id;
     unsigned count = 0;
-    for (std::size_t line = 0; line < s.spec.lines.size(); ++line)
-      for (int core_end = 0; core_end < 2; ++core_end) {
-        const int at = core_end == 0 ? s.spec.lines[line].end_a_point : s.spec.lines[line].end_b_point;
-        if (at != id) continue;
+    // Lines in MoorDyn's (deck) order, each line's AttachA (e = 0) before its AttachB (e = 1).
+    for (int line = 0; line < static_cast<int>(s.lines.size()); ++line)
+      for (int deck_end = 0; deck_end < 2; ++deck_end) {
+        if (attached_point(s, line, deck_end) != id) continue;
         if (count++ == i) {
-          *l = reinterpret_cast<MoorDynLine>(&s.lines[line]);
-          *e = s.line_swapped[line] ? 1 - core_end : core_end;  // the deck's AttachA = 0, AttachB = 1
+          *l = reinterpret_cast<MoorDynLine>(&s.lines[static_cast<std::size_t>(line)]);
+          *e = deck_end;
           return MOORDYN_SUCCESS;
         }
       }

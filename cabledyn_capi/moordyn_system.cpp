@@ -1,5 +1,6 @@
 #include "moordyn_system.hpp"
 
+#include <algorithm>
 #include <iostream>
 #include <mutex>
 #include <new>
@@ -81,16 +82,30 @@ std::unique_ptr<System> create_system(const std::string& path) {
   for (const auto& channel : deck.outputs) tokens.push_back({channel.name, channel.line});
   model::require_evaluable(io::parse_channels(tokens, model::output_catalog(*system->pending)));
 
-  for (const model::LineSpec& line : system->spec.lines) {
-    bool swapped = false;
+  const auto swapped_of = [&deck](int id) {
     for (const deck::Line& row : deck.lines)
-      if (row.id == line.id) swapped = row.swapped;
-    system->line_swapped.push_back(swapped);
+      if (row.id == id) return row.swapped;
+    return false;
+  };
+  for (const model::LineSpec& line : system->spec.lines) system->line_swapped.push_back(swapped_of(line.id));
+  for (const model::HermiteLineSpec& line : system->spec.hermite_lines)
+    system->hermite_swapped.push_back(swapped_of(line.id));
+  // MoorDyn numbers the lines in deck order, whichever kind (EI = 0 or bending) each is.
+  for (const deck::Line& row : deck.lines) {
+    const auto& tension = system->spec.lines;
+    const auto& bending = system->spec.hermite_lines;
+    const auto is_row = [&row](const auto& line) { return line.id == row.id; };
+    if (auto found = std::find_if(tension.begin(), tension.end(), is_row); found != tension.end())
+      system->line_refs.push_back({false, static_cast<int>(found - tension.begin())});
+    else if (auto cable = std::find_if(bending.begin(), bending.end(), is_row); cable != bending.end())
+      system->line_refs.push_back({true, static_cast<int>(cable - bending.begin())});
+    else
+      throw InputError("MoorDyn system", "line " + std::to_string(row.id), "has no model line (internal)");
   }
   const auto& points = system->spec.points;
   for (std::size_t k = 0; k < points.size(); ++k)
     if (is_coupled(points[k].kind)) system->coupled_points.push_back(static_cast<int>(k));
-  for (std::size_t l = 0; l < system->spec.lines.size(); ++l)
+  for (std::size_t l = 0; l < system->line_refs.size(); ++l)
     system->lines.push_back({ObjectHandle::Kind::kLine, raw, static_cast<int>(l)});
   for (std::size_t k = 0; k < points.size(); ++k)
     system->points.push_back({ObjectHandle::Kind::kPoint, raw, static_cast<int>(k)});

@@ -20,6 +20,12 @@ namespace cabledyn::moordyn_face {
 
 struct System;
 
+/// Which of the model's lines a MoorDyn line handle reaches (moordyn_objects.hpp line_ref).
+struct LineRef {
+  bool bending{false};  ///< a finite-EI cable (Model::hermite_lines) rather than an EI = 0 line
+  int index{0};         ///< into Model::lines() or Model::hermite_lines()
+};
+
 /// The object a MoorDynLine / MoorDynPoint / MoorDynWaves / MoorDynSeafloor points to: its
 /// system and its index (model line or point index). Owned by the system.
 struct ObjectHandle {
@@ -54,6 +60,11 @@ struct System {
   /// Per model line: true when the deck wrote it anchor first, so the deck's AttachA is the
   /// core's End B and MoorDyn's node i is the core's node N - i.
   std::vector<bool> line_swapped;
+  /// The same per bending cable (Model::hermite_lines order).
+  std::vector<bool> hermite_swapped;
+  /// MoorDyn's lines, both kinds, in the deck's LINES order: a line handle's index is its
+  /// position here (MoorDyn_GetLine(l) is line_refs[l - 1]).
+  std::vector<LineRef> line_refs;
   /// MoorDyn's coupled layout: the index of each Coupled/Vessel point, in POINTS order.
   std::vector<int> coupled_points;
   std::vector<ObjectHandle> lines, points;  // sized once at creation: their addresses are the handles

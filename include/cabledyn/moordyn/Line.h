@@ -1,8 +1,10 @@
 /**
  * @file Line.h
- * @brief MoorDyn v2.7's line getters and setters over CableDyn's EI = 0 lines. Node i is
+ * @brief MoorDyn v2.7's line getters and setters over CableDyn's lines of both kinds, EI = 0
+ *        lines and bending cables (EI > 0), numbered together in deck LINES order. Node i is
  *        counted from AttachA as the deck wrote it (node 0 at AttachA, node N at AttachB),
- *        whatever end CableDyn calls A internally.
+ *        whatever end CableDyn calls A internally. The node loads are defined in docs/capi.md,
+ *        "The MoorDyn face".
  */
 #ifndef CABLEDYN_MOORDYN_LINE_H
 #define CABLEDYN_MOORDYN_LINE_H
@@ -44,24 +46,32 @@ int DECLDIR MoorDyn_SetLinePressInt(MoorDynLine l, const double* p);
 int DECLDIR MoorDyn_GetLineNodePos(MoorDynLine l, unsigned int i, double pos[3]);
 /** Velocity (m/s) of node i. */
 int DECLDIR MoorDyn_GetLineNodeVel(MoorDynLine l, unsigned int i, double vel[3]);
-/** Not kept by CableDyn's implicit step (no per-node net force): MOORDYN_NON_IMPLEMENTED. */
+/** Net force (N) on node i at the committed state: tension + weight + drag + Froude-Krylov +
+ *  seabed (no added-mass reaction). EI = 0 lines after Init; a bending cable:
+ *  MOORDYN_NON_IMPLEMENTED. */
 int DECLDIR MoorDyn_GetLineNodeForce(MoorDynLine l, unsigned int i, double f[3]);
 /** Tension vector (N) at node i, pointing from node i toward AttachB: the adjacent
  *  segment's at an end, the mean of the two adjacent segments inside. */
 int DECLDIR MoorDyn_GetLineNodeTen(MoorDynLine l, unsigned int i, double t[3]);
-/** Bending force of node i: 0 on an EI = 0 line. */
+/** Bending force (N) on node i, minus the gradient of the bending energy with respect to the
+ *  node's position: 0 on an EI = 0 line. */
 int DECLDIR MoorDyn_GetLineNodeBendStiff(MoorDynLine l, unsigned int i, double t[3]);
-/** Weight less buoyancy (N) of node i's lumped share of the line. */
+/** Weight less buoyancy (N) of node i's share of the line (half of each adjacent element);
+ *  EI = 0 lines after Init: the part above the free surface without buoyancy. */
 int DECLDIR MoorDyn_GetLineNodeWeight(MoorDynLine l, unsigned int i, double f[3]);
-/** Not separated in CableDyn's node loads: MOORDYN_NON_IMPLEMENTED. */
+/** Morison drag (N) on node i (EI = 0 lines after Init; a bending cable: NON_IMPLEMENTED). */
 int DECLDIR MoorDyn_GetLineNodeDrag(MoorDynLine l, unsigned int i, double f[3]);
-/** Not separated in CableDyn's node loads: MOORDYN_NON_IMPLEMENTED. */
+/** Froude-Krylov force (N), (1 + Ca) rho V of the fluid acceleration, on node i (EI = 0 lines
+ *  after Init; a bending cable: MOORDYN_NON_IMPLEMENTED). */
 int DECLDIR MoorDyn_GetLineNodeFroudeKrilov(MoorDynLine l, unsigned int i, double f[3]);
-/** Not separated in CableDyn's node loads: MOORDYN_NON_IMPLEMENTED. */
+/** Seabed contact and friction force (N) on node i (EI = 0 lines after Init; a bending cable:
+ *  MOORDYN_NON_IMPLEMENTED). */
 int DECLDIR MoorDyn_GetLineNodeSeabedForce(MoorDynLine l, unsigned int i, double f[3]);
-/** Curvature (1/m) at node i from the discrete turning angle of the adjacent segments. */
+/** Curvature (1/m) at node i: EI = 0, the discrete turning angle of the adjacent segments;
+ *  a bending cable, the larger one-sided centreline curvature. */
 int DECLDIR MoorDyn_GetLineNodeCurv(MoorDynLine l, unsigned int i, double* c);
-/** Not separated in CableDyn's node loads: MOORDYN_NON_IMPLEMENTED. */
+/** Lumped mass matrix (kg) of node i, structural plus added mass: the node's block row of the
+ *  consistent mass summed (EI = 0 lines after Init; a bending cable: NON_IMPLEMENTED). */
 int DECLDIR MoorDyn_GetLineNodeM(MoorDynLine l, unsigned int i, double m[3][3]);
 /** Magnitude (N) of the tension at node N (AttachB). */
 int DECLDIR MoorDyn_GetLineFairTen(MoorDynLine l, double* t);

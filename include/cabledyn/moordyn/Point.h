@@ -25,11 +25,13 @@ int DECLDIR MoorDyn_GetPointPos(MoorDynPoint point, double pos[3]);
 int DECLDIR MoorDyn_GetPointVel(MoorDynPoint point, double v[3]);
 /** Resultant force (N) of the attached line ends on the point. */
 int DECLDIR MoorDyn_GetPointForce(MoorDynPoint point, double f[3]);
-/** Not separated in CableDyn: MOORDYN_NON_IMPLEMENTED. */
+/** Mass matrix (kg) after Init: (m + rho V Ca) I plus the GetLineNodeM of each attached EI = 0
+ *  line's end node; MOORDYN_NON_IMPLEMENTED when a bending cable ends on the point. */
 int DECLDIR MoorDyn_GetPointM(MoorDynPoint point, double m[3][3]);
 /** Number of line ends attached. */
 int DECLDIR MoorDyn_GetPointNAttached(MoorDynPoint point, unsigned int* n);
-/** Attachment i (0-based): the line and its end (0: AttachA, 1: AttachB, as in the deck). */
+/** Attachment i (0-based), lines of both kinds in deck order: the line and its end (0: AttachA,
+ *  1: AttachB, as in the deck). */
 int DECLDIR MoorDyn_GetPointAttached(MoorDynPoint point, unsigned int i, MoorDynLine* l, int* e);
 /** CableDyn is built without VTK: MOORDYN_NON_IMPLEMENTED. */
 int DECLDIR MoorDyn_SavePointVTK(MoorDynPoint point, const char* filename);

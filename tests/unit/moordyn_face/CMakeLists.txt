@@ -32,3 +32,14 @@ target_link_libraries(cabledyn_moordyn_face_tests PRIVATE cabledyn GTest::gtest 
 target_compile_definitions(cabledyn_moordyn_face_tests PRIVATE MOORDYN_DECKS="${MOORDYN_DECKS}")
 cabledyn_set_warnings(cabledyn_moordyn_face_tests)
 gtest_discover_tests(cabledyn_moordyn_face_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# Checks of the face against the C++ core beside it (the same deck solved by a core Model, the
+# core's node-load query, its bending energy): the shared library and the static core library
+# side by side, as the C ABI's tests link them.
+add_executable(cabledyn_moordyn_face_core_checks
+  node_loads_core_check.cpp node_loads_face_check.cpp lines_both_kinds_core_check.cpp)
+target_link_libraries(cabledyn_moordyn_face_core_checks PRIVATE cabledyn cabledyn_core GTest::gtest GTest::gtest_main)
+target_compile_definitions(cabledyn_moordyn_face_core_checks PRIVATE
+  MOORDYN_DECKS="${MOORDYN_DECKS}" CABLEDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+cabledyn_set_warnings(cabledyn_moordyn_face_core_checks)
+gtest_discover_tests(cabledyn_moordyn_face_core_checks PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

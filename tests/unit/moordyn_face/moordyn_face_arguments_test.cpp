@@ -222,8 +222,6 @@ TEST(MoorDynFaceArguments, FeaturesNotBuiltAnswerNonImplemented) {
   EXPECT_EQ(MoorDyn_SavePointVTK(point, "x.vtp"), MOORDYN_NON_IMPLEMENTED);
   EXPECT_EQ(MoorDyn_BreakLine(system.get(), point, line), MOORDYN_NON_IMPLEMENTED);
   EXPECT_EQ(MoorDyn_SetLineUnstretchedLength(line, 900.0), MOORDYN_NON_IMPLEMENTED);
-  EXPECT_EQ(MoorDyn_GetLineNodeDrag(line, 0, v3), MOORDYN_NON_IMPLEMENTED);
-  EXPECT_EQ(MoorDyn_GetPointM(point, m3), MOORDYN_NON_IMPLEMENTED);
   EXPECT_EQ(MoorDyn_SetLinePressBend(line, 1), MOORDYN_NON_IMPLEMENTED);
   EXPECT_EQ(MoorDyn_SetLinePressBend(line, 0), MOORDYN_SUCCESS);
 }

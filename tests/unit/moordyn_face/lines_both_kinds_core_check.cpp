@@ -1,0 +1,243 @@
+// The MoorDyn face's lines cover both kinds (EI = 0 lines and bending cables) in deck LINES
+// order, compared with an independent core Model built from the same deck and solved the same
+// way (host motion at the deck positions, statics, dynamics started): counts, ids, node
+// positions, velocities, tensions and curvatures in MoorDyn's node order (node 0 at the deck's
+// AttachA, so a bending cable written anchor first reads the core's nodes backwards), the
+// attached ends of each point and GetFASTtens. The bending force of a cable's nodes is checked
+// against central differences of its elements' bending energy.
+#include <array>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "cabledyn/moordyn/MoorDyn2.h"
+#include "cabledyn_core/deck/parser.hpp"
+#include "cabledyn_core/line/hermite_node_loads.hpp"
+#include "cabledyn_core/model/deck_to_spec.hpp"
+#include "cabledyn_core/model/model.hpp"
+
+namespace cabledyn::moordyn_test {
+namespace {
+
+const std::string kDeck = std::string(CABLEDYN_SOURCE_DIR) + "/tests/unit/moordyn_face/decks/cable_and_chain.dat";
+
+class Face {
+ public:
+  explicit Face(const std::string& deck) : system_(MoorDyn_Create(deck.c_str())) {
+    if (system_) MoorDyn_SetVerbosity(system_, MOORDYN_NO_OUTPUT);
+  }
+  ~Face() {
+    if (system_) MoorDyn_Close(system_);
+  }
+  Face(const Face&) = delete;
+  Face& operator=(const Face&) = delete;
+  MoorDyn get() const { return system_; }
+
+ private:
+  MoorDyn system_;
+};
+
+// The core model as MoorDyn_Init drives it: host motion at the deck positions, statics,
+// dynamics started, the bending cables without a factor kept across steps.
+std::unique_ptr<model::Model> core_model(const std::string& path) {
+  deck::ParseSettings settings;
+  settings.use = deck::DeckUse::kCoupled;
+  model::ModelSpec spec = model::deck_to_spec(deck::read_deck(path, settings));
+  spec.hermite.reuse_factor_across_steps = false;
+  auto core = std::make_unique<model::Model>(std::move(spec));
+  std::vector<Eigen::Vector3d> positions;
+  for (const auto& point : core->spec().points) positions.push_back(point.position);
+  core->host_motion().activate(positions);
+  core->set_commit_unconverged(true);
+  core->solve_statics();
+  core->start_dynamics();
+  return core;
+}
+
+// The face initialised with its Coupled points (1 and 3) at their deck positions.
+void init_at_deck(MoorDyn system) {
+  const double x[6] = {5.0, 0.0, -14.0, -5.0, 0.0, -14.0};
+  ASSERT_EQ(MoorDyn_Init(system, x, nullptr), MOORDYN_SUCCESS);
+}
+
+Eigen::Vector3d get3(int (*getter)(MoorDynLine, unsigned, double*), MoorDynLine line, unsigned i) {
+  double v[3] = {NAN, NAN, NAN};
+  EXPECT_EQ(getter(line, i, v), MOORDYN_SUCCESS) << "node " << i;
+  return {v[0], v[1], v[2]};
+}
+
+TEST(MoorDynFaceLines, BothKindsAreMoorDynLinesInDeckOrderWithTheCoresNodes) {
+  Face face(kDeck);
+  ASSERT_NE(face.get(), nullptr);
+  init_at_deck(face.get());
+  const auto core = core_model(kDeck);
+  ASSERT_EQ(core->hermite_lines().size(), 1u);
+  ASSERT_EQ(core->lines().size(), 1u);
+
+  unsigned count = 0;
+  ASSERT_EQ(MoorDyn_GetNumberLines(face.get(), &count), MOORDYN_SUCCESS);
+  EXPECT_EQ(count, 2u);
+  MoorDynLine cable = MoorDyn_GetLine(face.get(), 1), chain = MoorDyn_GetLine(face.get(), 2);
+  ASSERT_NE(cable, nullptr);
+  ASSERT_NE(chain, nullptr);
+  EXPECT_EQ(MoorDyn_GetLine(face.get(), 3), nullptr);
+  int id = 0;
+  EXPECT_EQ(MoorDyn_GetLineID(cable, &id), MOORDYN_SUCCESS);
+  EXPECT_EQ(id, 1);
+  EXPECT_EQ(MoorDyn_GetLineID(chain, &id), MOORDYN_SUCCESS);
+  EXPECT_EQ(id, 2);
+  double length = 0.0;
+  EXPECT_EQ(MoorDyn_GetLineUnstretchedLength(cable, &length), MOORDYN_SUCCESS);
+  EXPECT_NEAR(length, 52.101 + 50.0 + 68.114, 1e-9);
+
+  const model::HermiteLineResult& core_cable = core->hermite_lines()[0];
+  const model::LineResult& core_chain = core->lines()[0];
+  unsigned n = 0;
+  ASSERT_EQ(MoorDyn_GetLineN(cable, &n), MOORDYN_SUCCESS);
+  ASSERT_EQ(static_cast<int>(n), core_cable.line->element_count());
+  unsigned nodes = 0;
+  ASSERT_EQ(MoorDyn_GetLineNumberNodes(cable, &nodes), MOORDYN_SUCCESS);
+  EXPECT_EQ(nodes, n + 1);
+  // Written anchor first: MoorDyn's node 0 is at the anchor (point 2), the core's last node.
+  EXPECT_LT((get3(MoorDyn_GetLineNodePos, cable, 0) - Eigen::Vector3d(125.0, 0.0, -80.0)).norm(), 1e-9);
+  EXPECT_LT((get3(MoorDyn_GetLineNodePos, cable, n) - Eigen::Vector3d(5.0, 0.0, -14.0)).norm(), 1e-9);
+  for (unsigned i = 0; i <= n; ++i) {
+    const int c = static_cast<int>(n - i);
+    EXPECT_LT((get3(MoorDyn_GetLineNodePos, cable, i) - core_cable.positions.segment<3>(3 * c)).norm(), 1e-9) << i;
+    EXPECT_LT((get3(MoorDyn_GetLineNodeVel, cable, i) - core_cable.velocities.segment<3>(3 * c)).norm(), 1e-9) << i;
+    double curvature = NAN;
+    EXPECT_EQ(MoorDyn_GetLineNodeCurv(cable, i, &curvature), MOORDYN_SUCCESS);
+    EXPECT_NEAR(curvature, core_cable.node_curvature[c], 1e-9 * (1.0 + core_cable.node_curvature[c])) << i;
+  }
+  EXPECT_EQ(MoorDyn_GetLineNodePos(cable, n + 1, std::array<double, 3>{}.data()), MOORDYN_INVALID_VALUE);
+
+  // Segment tensions along each element's chord, MoorDyn's node tension their mean inside.
+  const auto segment = [&](unsigned k) {  // MoorDyn segment k of the cable = core element n - 1 - k
+    const int e = static_cast<int>(n - 1 - k);
+    const Eigen::Vector3d axis = core_cable.positions.segment<3>(3 * e) - core_cable.positions.segment<3>(3 * (e + 1));
+    return (core_cable.element_tension[e] / axis.norm() * axis).eval();
+  };
+  for (unsigned i = 1; i < n; ++i)
+    EXPECT_LT((get3(MoorDyn_GetLineNodeTen, cable, i) - 0.5 * (segment(i - 1) + segment(i))).norm(),
+              1e-9 * core_cable.element_tension[0])
+        << i;
+  double fairlead = 0.0;
+  EXPECT_EQ(MoorDyn_GetLineFairTen(cable, &fairlead), MOORDYN_SUCCESS);
+  EXPECT_NEAR(fairlead, core_cable.element_tension[0], 1e-9 * core_cable.element_tension[0]);
+
+  // The chain, fairlead first: MoorDyn's node i is the core's node i.
+  unsigned chain_n = 0;
+  ASSERT_EQ(MoorDyn_GetLineN(chain, &chain_n), MOORDYN_SUCCESS);
+  ASSERT_EQ(static_cast<int>(chain_n), core_chain.line->element_count());
+  for (unsigned i = 0; i <= chain_n; ++i)
+    EXPECT_LT((get3(MoorDyn_GetLineNodePos, chain, i) - core_chain.state->q.segment<3>(3 * i)).norm(), 1e-9) << i;
+
+  // GetFASTtens, deck order: the cable's fairlead is its AttachB (point 1), the core's End A.
+  const int lines = 2;
+  float fair_h[2], fair_v[2], anchor_h[2], anchor_v[2];
+  ASSERT_EQ(MoorDyn_GetFASTtens(face.get(), &lines, fair_h, fair_v, anchor_h, anchor_v), MOORDYN_SUCCESS);
+  const Eigen::Vector3d cable_fair = core_cable.end_force.head<3>(), cable_anchor = core_cable.end_force.tail<3>();
+  EXPECT_NEAR(fair_h[0], cable_fair.head<2>().norm(), 1e-6 * cable_fair.norm());
+  EXPECT_NEAR(fair_v[0], -cable_fair.z(), 1e-6 * cable_fair.norm());
+  EXPECT_NEAR(anchor_h[0], cable_anchor.head<2>().norm(), 1e-6 * cable_fair.norm());
+  EXPECT_NEAR(anchor_v[0], cable_anchor.z(), 1e-6 * cable_fair.norm());
+  const Eigen::Vector3d chain_fair = core_chain.end_force.head<3>();
+  EXPECT_NEAR(fair_h[1], chain_fair.head<2>().norm(), 1e-6 * chain_fair.norm());
+  EXPECT_GT(fair_h[0], 0.0f);
+}
+
+TEST(MoorDynFaceLines, PointsCountTheEndsOfBothKindsInDeckOrder) {
+  Face face(kDeck);
+  ASSERT_NE(face.get(), nullptr);
+  init_at_deck(face.get());
+  MoorDynLine cable = MoorDyn_GetLine(face.get(), 1), chain = MoorDyn_GetLine(face.get(), 2);
+  struct Expected {
+    unsigned point;
+    MoorDynLine line;
+    int end;  // the deck's AttachA = 0, AttachB = 1
+  };
+  const Expected expected[] = {{1, cable, 1}, {2, cable, 0}, {3, chain, 0}, {4, chain, 1}};
+  for (const Expected& e : expected) {
+    MoorDynPoint point = MoorDyn_GetPoint(face.get(), e.point);
+    unsigned attached = 0;
+    ASSERT_EQ(MoorDyn_GetPointNAttached(point, &attached), MOORDYN_SUCCESS);
+    EXPECT_EQ(attached, 1u) << "point " << e.point;
+    MoorDynLine line = nullptr;
+    int end = -1;
+    ASSERT_EQ(MoorDyn_GetPointAttached(point, 0, &line, &end), MOORDYN_SUCCESS);
+    EXPECT_EQ(line, e.line) << "point " << e.point;
+    EXPECT_EQ(end, e.end) << "point " << e.point;
+    EXPECT_EQ(MoorDyn_GetPointAttached(point, 1, &line, &end), MOORDYN_INVALID_VALUE);
+  }
+  unsigned attached = 7;
+  ASSERT_EQ(MoorDyn_GetPointNAttached(MoorDyn_GetPoint(face.get(), 5), &attached), MOORDYN_SUCCESS);
+  EXPECT_EQ(attached, 0u);
+}
+
+TEST(MoorDynFaceLines, ABendingCableGivesItsBendingForceAndRefusesTheLoadBreakdownByName) {
+  Face face(kDeck);
+  ASSERT_NE(face.get(), nullptr);
+  init_at_deck(face.get());
+  const auto core = core_model(kDeck);
+  const model::HermiteLineResult& core_cable = core->hermite_lines()[0];
+  MoorDynLine cable = MoorDyn_GetLine(face.get(), 1), chain = MoorDyn_GetLine(face.get(), 2);
+  unsigned n = 0;
+  ASSERT_EQ(MoorDyn_GetLineN(cable, &n), MOORDYN_SUCCESS);
+  const std::vector<Eigen::Vector3d> bending =
+      line::hermite_node_bending_force(*core_cable.line, core_cable.state->q, core_cable.state->v);
+  double largest = 0.0;
+  for (unsigned i = 0; i <= n; ++i) {
+    const Eigen::Vector3d expected = bending[n - i];
+    largest = std::max(largest, expected.norm());
+    EXPECT_LT((get3(MoorDyn_GetLineNodeBendStiff, cable, i) - expected).norm(), 1e-9 * (1.0 + expected.norm())) << i;
+  }
+  EXPECT_GT(largest, 0.0) << "the lazy wave bends";
+  EXPECT_TRUE(get3(MoorDyn_GetLineNodeBendStiff, chain, 3).isZero(0.0));  // EI = 0
+
+  double v[3], m[3][3];
+  EXPECT_EQ(MoorDyn_GetLineNodeForce(cable, 3, v), MOORDYN_NON_IMPLEMENTED);
+  EXPECT_EQ(MoorDyn_GetLineNodeDrag(cable, 3, v), MOORDYN_NON_IMPLEMENTED);
+  EXPECT_EQ(MoorDyn_GetLineNodeFroudeKrilov(cable, 3, v), MOORDYN_NON_IMPLEMENTED);
+  EXPECT_EQ(MoorDyn_GetLineNodeSeabedForce(cable, 3, v), MOORDYN_NON_IMPLEMENTED);
+  EXPECT_EQ(MoorDyn_GetLineNodeM(cable, 3, m), MOORDYN_NON_IMPLEMENTED);
+  EXPECT_EQ(MoorDyn_GetPointM(MoorDyn_GetPoint(face.get(), 1), m), MOORDYN_NON_IMPLEMENTED);
+  EXPECT_EQ(MoorDyn_GetLineNodeForce(chain, 3, v), MOORDYN_SUCCESS);
+  EXPECT_EQ(MoorDyn_GetPointM(MoorDyn_GetPoint(face.get(), 3), m), MOORDYN_SUCCESS);
+}
+
+// -dU_b/dr_i by central differences of the elements' bending energy, U_b = U(EI) - U(EI = 0),
+// on the static lazy wave: the bending force is the energy's gradient (step 1e-6 m on nodes a
+// few metres apart; truncation O(h^2 U''') is far below the 1e-4 relative tolerance).
+TEST(MoorDynFaceLines, BendingForceIsMinusTheGradientOfTheBendingEnergy) {
+  const auto core = core_model(kDeck);
+  const model::HermiteLineResult& cable = core->hermite_lines()[0];
+  const line::HermiteLine& mesh = *cable.line;
+  const auto bending_energy = [&](const Eigen::VectorXd& q) {
+    double energy = 0.0;
+    for (int e = 0; e < mesh.element_count(); ++e) {
+      line::HermiteElementParams without = mesh.elements()[e].params;
+      without.bending_stiffness = 0.0;
+      energy += line::hermite_element_energy(mesh.elements()[e].params, mesh.element_dofs(q, e)) -
+                line::hermite_element_energy(without, mesh.element_dofs(q, e));
+    }
+    return energy;
+  };
+  const std::vector<Eigen::Vector3d> force = line::hermite_node_bending_force(mesh, cable.state->q, cable.state->v);
+  double largest = 0.0;
+  for (const auto& f : force) largest = std::max(largest, f.norm());
+  const double h = 1e-6;
+  for (int node = 1; node < mesh.node_count() - 1; node += 5)
+    for (int c = 0; c < 3; ++c) {
+      Eigen::VectorXd plus = cable.state->q, minus = cable.state->q;
+      plus[6 * node + c] += h;
+      minus[6 * node + c] -= h;
+      const double difference = -(bending_energy(plus) - bending_energy(minus)) / (2.0 * h);
+      EXPECT_NEAR(force[node][c], difference, 1e-4 * largest) << "node " << node << " component " << c;
+    }
+}
+
+}  // namespace
+}  // namespace cabledyn::moordyn_test

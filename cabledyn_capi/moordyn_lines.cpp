@@ -34,12 +34,12 @@ const std::vector<Eigen::Vector3d>& pick(const cabledyn::line::NodeLoads& loads,
   return loads.seabed;
 }
 
-// The refusal of the node-load breakdown of a bending cable, by name (its nodes give only
-// their weight and bending force).
+// The refusal of the drag, Froude-Krylov and seabed parts of a bending cable's node loads, by
+// name (its nodes give their net force, weight, bending force and mass).
 int refuse_bending_cable(System& s, const LineView& line, const char* function, const char* what) {
   return face::refuse(&s, function,
                       "line " + std::to_string(line.id) + " is a bending cable (EI > 0): " + what +
-                          " is given for EI = 0 lines only",
+                          " is split out for EI = 0 lines only",
                       MOORDYN_NON_IMPLEMENTED);
 }
 
@@ -50,7 +50,11 @@ int node_load_call(MoorDynLine l, unsigned i, double f[3], const char* function,
     face::require_initialized(s, function);
     const LineView line = line_view(s, k);
     const int node = core_node(line, i, function);
-    if (line.ref.bending) return refuse_bending_cable(s, line, function, what);
+    if (line.ref.bending) {
+      if (which != NodeLoad::kNet) return refuse_bending_cable(s, line, function, what);
+      write3(cabledyn::model::committed_hermite_node_loads(s.model(), line.ref.index).net[node], f);
+      return MOORDYN_SUCCESS;
+    }
     write3(pick(cabledyn::model::committed_node_loads(s.model(), line.ref.index), which)[node], f);
     return MOORDYN_SUCCESS;
   });
@@ -194,8 +198,9 @@ int MoorDyn_GetLineNodeM(MoorDynLine l, unsigned int i, double m[3][3]) {
     face::require_initialized(s, function);
     const LineView line = line_view(s, k);
     const int node = core_node(line, i, function);
-    if (line.ref.bending) return refuse_bending_cable(s, line, function, "a node's mass matrix");
-    const Eigen::Matrix3d mass = cabledyn::model::committed_node_loads(s.model(), line.ref.index).mass[node];
+    const Eigen::Matrix3d mass =
+        line.ref.bending ? cabledyn::model::committed_hermite_node_loads(s.model(), line.ref.index).mass[node]
+                         : cabledyn::model::committed_node_loads(s.model(), line.ref.index).mass[node];
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) m[r][c] = mass(r, c);
     return MOORDYN_SUCCESS;

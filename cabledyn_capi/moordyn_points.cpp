@@ -61,21 +61,17 @@ int MoorDyn_GetPointM(MoorDynPoint point, double m[3][3]) {
     face::require_initialized(s, function);
     const cabledyn::model::PointSpec& spec = s.spec.points[k];
     // MoorDyn's Point::getM: the point's mass and added mass, plus the lumped mass of every
-    // attached line's end node.
+    // attached line's end node (GetLineNodeM, either kind).
     const double added = spec.params.volume * s.spec.environment.water_density * spec.params.added_mass_coefficient;
     Eigen::Matrix3d mass = (spec.params.mass + added) * Eigen::Matrix3d::Identity();
     for (int l = 0; l < static_cast<int>(s.lines.size()); ++l)
       for (int deck_end = 0; deck_end < 2; ++deck_end) {
         if (attached_point(s, l, deck_end) != spec.id) continue;
         const LineView line = line_view(s, l);
-        if (line.ref.bending)
-          return face::refuse(&s, function,
-                              "point " + std::to_string(spec.id) + " holds bending cable " + std::to_string(line.id) +
-                                  " (EI > 0), whose end-node mass is not given",
-                              MOORDYN_NON_IMPLEMENTED);
         const bool core_end_b = (deck_end == 1) != line.swapped;
-        const int node = core_end_b ? static_cast<int>(line.segments) : 0;
-        mass += cabledyn::model::committed_node_loads(s.model(), line.ref.index).mass[node];
+        const auto node = static_cast<std::size_t>(core_end_b ? line.segments : 0);
+        mass += line.ref.bending ? cabledyn::model::committed_hermite_node_loads(s.model(), line.ref.index).mass[node]
+                                 : cabledyn::model::committed_node_loads(s.model(), line.ref.index).mass[node];
       }
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) m[r][c] = mass(r, c);

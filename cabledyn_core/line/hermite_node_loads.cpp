@@ -19,4 +19,16 @@ std::vector<Eigen::Vector3d> hermite_node_bending_force(const HermiteLine& line,
   return force;
 }
 
+std::vector<Eigen::Matrix3d> hermite_node_translational_mass(const HermiteLine& line, const std::vector<Mat12>& masses) {
+  std::vector<Eigen::Matrix3d> mass(static_cast<std::size_t>(line.node_count()), Eigen::Matrix3d::Zero());
+  for (int e = 0; e < line.element_count(); ++e) {
+    const Mat12& m = masses[static_cast<std::size_t>(e)];
+    for (int node = 0; node < 2; ++node) {
+      const int row = 6 * node;  // r1 at 0, r2 at 6
+      mass[e + node] += m.block<3, 3>(row, 0) + m.block<3, 3>(row, 6);
+    }
+  }
+  return mass;
+}
+
 }  // namespace cabledyn::line

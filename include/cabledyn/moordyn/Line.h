@@ -46,9 +46,9 @@ int DECLDIR MoorDyn_SetLinePressInt(MoorDynLine l, const double* p);
 int DECLDIR MoorDyn_GetLineNodePos(MoorDynLine l, unsigned int i, double pos[3]);
 /** Velocity (m/s) of node i. */
 int DECLDIR MoorDyn_GetLineNodeVel(MoorDynLine l, unsigned int i, double vel[3]);
-/** Net force (N) on node i at the committed state: tension + weight + drag + Froude-Krylov +
- *  seabed (no added-mass reaction). EI = 0 lines after Init; a bending cable:
- *  MOORDYN_NON_IMPLEMENTED. */
+/** Net force (N) on node i at the committed state, after Init: tension + weight + drag +
+ *  Froude-Krylov + seabed (no added-mass reaction); a bending cable's f_ext - f_int on the
+ *  node's position. */
 int DECLDIR MoorDyn_GetLineNodeForce(MoorDynLine l, unsigned int i, double f[3]);
 /** Tension vector (N) at node i, pointing from node i toward AttachB: the adjacent
  *  segment's at an end, the mean of the two adjacent segments inside. */
@@ -70,8 +70,8 @@ int DECLDIR MoorDyn_GetLineNodeSeabedForce(MoorDynLine l, unsigned int i, double
 /** Curvature (1/m) at node i: EI = 0, the discrete turning angle of the adjacent segments;
  *  a bending cable, the larger one-sided centreline curvature. */
 int DECLDIR MoorDyn_GetLineNodeCurv(MoorDynLine l, unsigned int i, double* c);
-/** Lumped mass matrix (kg) of node i, structural plus added mass: the node's block row of the
- *  consistent mass summed (EI = 0 lines after Init; a bending cable: NON_IMPLEMENTED). */
+/** Lumped mass matrix (kg) of node i after Init, structural plus added mass: the node's block
+ *  row of the consistent mass summed (a bending cable: over the position columns). */
 int DECLDIR MoorDyn_GetLineNodeM(MoorDynLine l, unsigned int i, double m[3][3]);
 /** Magnitude (N) of the tension at node N (AttachB). */
 int DECLDIR MoorDyn_GetLineFairTen(MoorDynLine l, double* t);

@@ -25,8 +25,8 @@ int DECLDIR MoorDyn_GetPointPos(MoorDynPoint point, double pos[3]);
 int DECLDIR MoorDyn_GetPointVel(MoorDynPoint point, double v[3]);
 /** Resultant force (N) of the attached line ends on the point. */
 int DECLDIR MoorDyn_GetPointForce(MoorDynPoint point, double f[3]);
-/** Mass matrix (kg) after Init: (m + rho V Ca) I plus the GetLineNodeM of each attached EI = 0
- *  line's end node; MOORDYN_NON_IMPLEMENTED when a bending cable ends on the point. */
+/** Mass matrix (kg) after Init: (m + rho V Ca) I plus the GetLineNodeM of each attached
+ *  line's end node. */
 int DECLDIR MoorDyn_GetPointM(MoorDynPoint point, double m[3][3]);
 /** Number of line ends attached. */
 int DECLDIR MoorDyn_GetPointNAttached(MoorDynPoint point, unsigned int* n);

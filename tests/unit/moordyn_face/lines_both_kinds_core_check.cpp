@@ -4,7 +4,8 @@
 // positions, velocities, tensions and curvatures in MoorDyn's node order (node 0 at the deck's
 // AttachA, so a bending cable written anchor first reads the core's nodes backwards), the
 // attached ends of each point and GetFASTtens. The bending force of a cable's nodes is checked
-// against central differences of its elements' bending energy.
+// against central differences of its elements' bending energy, their masses against closed
+// forms.
 #include <array>
 #include <cmath>
 #include <memory>
@@ -18,6 +19,7 @@
 #include "cabledyn_core/line/hermite_node_loads.hpp"
 #include "cabledyn_core/model/deck_to_spec.hpp"
 #include "cabledyn_core/model/model.hpp"
+#include "cabledyn_core/model/node_loads.hpp"
 
 namespace cabledyn::moordyn_test {
 namespace {
@@ -177,7 +179,7 @@ TEST(MoorDynFaceLines, PointsCountTheEndsOfBothKindsInDeckOrder) {
   EXPECT_EQ(attached, 0u);
 }
 
-TEST(MoorDynFaceLines, ABendingCableGivesItsBendingForceAndRefusesTheLoadBreakdownByName) {
+TEST(MoorDynFaceLines, ABendingCableGivesItsBendingForceAndRefusesTheDragFroudeKrylovSeabedSplitByName) {
   Face face(kDeck);
   ASSERT_NE(face.get(), nullptr);
   init_at_deck(face.get());
@@ -197,15 +199,90 @@ TEST(MoorDynFaceLines, ABendingCableGivesItsBendingForceAndRefusesTheLoadBreakdo
   EXPECT_GT(largest, 0.0) << "the lazy wave bends";
   EXPECT_TRUE(get3(MoorDyn_GetLineNodeBendStiff, chain, 3).isZero(0.0));  // EI = 0
 
-  double v[3], m[3][3];
-  EXPECT_EQ(MoorDyn_GetLineNodeForce(cable, 3, v), MOORDYN_NON_IMPLEMENTED);
+  // The drag, Froude-Krylov and seabed parts are split out for EI = 0 lines only.
+  double v[3];
   EXPECT_EQ(MoorDyn_GetLineNodeDrag(cable, 3, v), MOORDYN_NON_IMPLEMENTED);
   EXPECT_EQ(MoorDyn_GetLineNodeFroudeKrilov(cable, 3, v), MOORDYN_NON_IMPLEMENTED);
   EXPECT_EQ(MoorDyn_GetLineNodeSeabedForce(cable, 3, v), MOORDYN_NON_IMPLEMENTED);
-  EXPECT_EQ(MoorDyn_GetLineNodeM(cable, 3, m), MOORDYN_NON_IMPLEMENTED);
-  EXPECT_EQ(MoorDyn_GetPointM(MoorDyn_GetPoint(face.get(), 1), m), MOORDYN_NON_IMPLEMENTED);
-  EXPECT_EQ(MoorDyn_GetLineNodeForce(chain, 3, v), MOORDYN_SUCCESS);
-  EXPECT_EQ(MoorDyn_GetPointM(MoorDyn_GetPoint(face.get(), 3), m), MOORDYN_SUCCESS);
+  EXPECT_EQ(MoorDyn_GetLineNodeDrag(chain, 3, v), MOORDYN_SUCCESS);
+}
+
+Eigen::Matrix3d node_mass(MoorDynLine line, unsigned i) {
+  double m[3][3];
+  EXPECT_EQ(MoorDyn_GetLineNodeM(line, i, m), MOORDYN_SUCCESS) << "node " << i;
+  Eigen::Matrix3d out;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) out(r, c) = m[r][c];
+  return out;
+}
+
+// A bending cable's net force and mass through the face are the core's committed dynamic force
+// (f_ext - f_int on the node positions) and translational lumped mass, in MoorDyn's order; the
+// point at its fairlead adds that end node's mass (MoorDyn's Point::getM).
+TEST(MoorDynFaceLines, ABendingCableGivesItsNodesNetForceAndMassInMoorDynOrder) {
+  Face face(kDeck);
+  ASSERT_NE(face.get(), nullptr);
+  init_at_deck(face.get());
+  const auto core = core_model(kDeck);
+  const model::HermiteNodeLoads loads = model::committed_hermite_node_loads(*core, 0);
+  MoorDynLine cable = MoorDyn_GetLine(face.get(), 1);
+  unsigned n = 0;
+  ASSERT_EQ(MoorDyn_GetLineN(cable, &n), MOORDYN_SUCCESS);
+  double weight_scale = 0.0;
+  for (unsigned i = 0; i <= n; ++i) weight_scale = std::max(weight_scale, get3(MoorDyn_GetLineNodeWeight, cable, i).norm());
+  for (unsigned i = 0; i <= n; ++i) {
+    const Eigen::Vector3d net = get3(MoorDyn_GetLineNodeForce, cable, i);
+    EXPECT_LT((net - loads.net[n - i]).norm(), 1e-9 * weight_scale) << i;
+    EXPECT_LT((node_mass(cable, i) - loads.mass[n - i]).norm(), 1e-9 * loads.mass[n - i].norm()) << i;
+    // The static equilibrium: interior nodes balance; the ends carry the supports' reactions.
+    if (i > 0 && i < n) {
+      EXPECT_LT(net.norm(), 1e-4 * weight_scale) << i;
+    }
+  }
+  EXPECT_GT(get3(MoorDyn_GetLineNodeForce, cable, n).norm(), weight_scale);  // the fairlead carries its support
+  double m[3][3];
+  ASSERT_EQ(MoorDyn_GetPointM(MoorDyn_GetPoint(face.get(), 1), m), MOORDYN_SUCCESS);  // point 1 holds node n
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(m[r][c], loads.mass[0](r, c), 1e-9 * loads.mass[0].norm());
+}
+
+// Closed forms of the translational lumped mass: the structural part sums to the cable's mass
+// sum rho_A L, and on a straight submerged cable every node carries L0/2 (rho_A I + rho A
+// (Ca_n (I - t t^T) + Ca_t t t^T)) of each of its elements (rho A = pi d^2 / 4 rho_w).
+TEST(MoorDynFaceLines, BendingCableNodeMassesHaveTheirClosedForms) {
+  const auto core = core_model(kDeck);
+  const line::HermiteLine& lazy_wave = *core->hermite_lines()[0].line;
+  std::vector<line::Mat12> structural;
+  for (int e = 0; e < lazy_wave.element_count(); ++e) structural.push_back(lazy_wave.element_mass(e));
+  Eigen::Matrix3d total = Eigen::Matrix3d::Zero();
+  for (const auto& m : line::hermite_node_translational_mass(lazy_wave, structural)) total += m;
+  const double mass = 36.70 * (52.101 + 68.114) + 59.53 * 50.0;
+  EXPECT_LT((total - mass * Eigen::Matrix3d::Identity()).norm(), 1e-9 * mass);
+
+  line::HermiteSection section;
+  section.type = {"straight", 0.2, 40.0, 1.0e8, 0.0, 1.2, 0.1, 0.9, 0.3};
+  section.bending_stiffness = 1.0e4;
+  section.length = 40.0;
+  section.segments = 8;
+  env::Environment environment;
+  const line::HermiteLine straight("straight cable", {section}, environment);
+  const Eigen::Vector3d t = Eigen::Vector3d(1.0, 0.5, -0.2).normalized();
+  const Eigen::VectorXd q = straight.straight_state(Eigen::Vector3d(0.0, 0.0, -30.0), t);
+  const env::StillWater still;
+  line::HermiteStaticOptions options;
+  options.fluid = &still;
+  options.buoyancy_recovery = true;
+  std::vector<line::Mat12> masses;
+  straight.step_masses(q, options, masses);
+  const std::vector<Eigen::Matrix3d> node = line::hermite_node_translational_mass(straight, masses);
+  const double l0 = 5.0, area = 0.25 * M_PI * 0.2 * 0.2;
+  const Eigen::Matrix3d tt = t * t.transpose();
+  const Eigen::Matrix3d half = 0.5 * l0 * (40.0 * Eigen::Matrix3d::Identity() +
+                                           1025.0 * area * (0.9 * (Eigen::Matrix3d::Identity() - tt) + 0.3 * tt));
+  for (int i = 0; i < straight.node_count(); ++i) {
+    const Eigen::Matrix3d expected = (i == 0 || i == straight.node_count() - 1) ? half : (2.0 * half).eval();
+    EXPECT_LT((node[i] - expected).norm(), 1e-9 * expected.norm()) << "node " << i;
+  }
 }
 
 // -dU_b/dr_i by central differences of the elements' bending energy, U_b = U(EI) - U(EI = 0),

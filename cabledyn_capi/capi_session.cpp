@@ -103,8 +103,17 @@ void coupled_loads(Session& session, double* loads) {
   for (int k = 0; k < static_cast<int>(model.lines().size()); ++k) {
     const Eigen::Matrix<double, 6, 1> reaction = model.stepper(k).end_reactions(model.committed_state(k), model.time());
     const model::LineSpec& line = model.spec().lines[k];
-    const int blocks[2] = {session.block_of_point[model.point_index(line.end_a_point)],
-                           session.block_of_point[model.point_index(line.end_b_point)]};
+    // The deck's ends, moved by the host's detachments (MoorDyn's BreakLine) in their order:
+    // a detached end sits on its new free point, whose load stays in the model.
+    int end_points[2] = {line.end_a_point, line.end_b_point};
+    for (const model::Model::HostDetachment& detachment : model.host_detachments())
+      for (int& point : end_points)
+        if (detachment.line == line.id && detachment.point == point) point = detachment.reserve_point;
+    const auto block_of = [&](int id) {  // a point added after the session's layout is free
+      const auto index = static_cast<std::size_t>(model.point_index(id));
+      return index < session.block_of_point.size() ? session.block_of_point[index] : -1;
+    };
+    const int blocks[2] = {block_of(end_points[0]), block_of(end_points[1])};
     for (int end = 0; end < 2; ++end)
       if (blocks[end] >= 0)  // a free point's end load stays in the model
         for (int c = 0; c < 3; ++c) loads[3 * blocks[end] + c] += reaction[3 * end + c];

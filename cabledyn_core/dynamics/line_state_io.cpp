@@ -71,7 +71,7 @@ void write_line_state(const TensionLineState& state, std::vector<std::uint8_t>& 
   put_vector(state.v, blob);
   put_vector(state.a, blob);
   put_vector(state.friction_anchors, blob);
-  put_f64(state.end_a_element.controlled ? 1.0 : 0.0, blob);
+  put_f64(state.end_a_element.controlled ? (state.end_a_element.whole_line ? 2.0 : 1.0) : 0.0, blob);
   put_f64(state.end_a_element.length, blob);
   put_f64(state.end_a_element.rate, blob);
 }
@@ -83,8 +83,9 @@ std::size_t read_line_state(std::span<const std::uint8_t> bytes, const LineState
   if (!std::equal(kMagic, kMagic + 4, bytes.begin()))
     throw InputError(kObject, "", "does not start with the magic \"CDLS\"");
   const std::uint32_t version = get_u32(bytes.data() + 4);
-  if (version != kLineStateFormatVersion)
+  if (version < kOldestLineStateFormatVersion || version > kLineStateFormatVersion)
     throw InputError(kObject, "", "has format version " + std::to_string(version) + ", this build reads " +
+                                      std::to_string(kOldestLineStateFormatVersion) + " to " +
                                       std::to_string(kLineStateFormatVersion));
   const std::uint32_t n = get_u32(bytes.data() + 8), m = get_u32(bytes.data() + 12);
   if (n != static_cast<std::uint32_t>(shape.dofs) || m != static_cast<std::uint32_t>(shape.anchors))
@@ -100,11 +101,11 @@ std::size_t read_line_state(std::span<const std::uint8_t> bytes, const LineState
   get_vector(p, shape.dofs, state.a);
   get_vector(p, shape.anchors, state.friction_anchors);
   const double controlled = get_f64(p), length = get_f64(p + 8), rate = get_f64(p + 16);
-  if ((controlled != 0.0 && controlled != 1.0) || !std::isfinite(rate) || !std::isfinite(length) ||
-      (controlled == 1.0 && !(length > 0.0)))
-    throw InputError(kObject, "", "holds an invalid End-A element length (flag, length, rate)",
+  const bool known_flag = controlled == 0.0 || controlled == 1.0 || (controlled == 2.0 && version >= 3);
+  if (!known_flag || !std::isfinite(rate) || !std::isfinite(length) || (controlled != 0.0 && !(length > 0.0)))
+    throw InputError(kObject, "", "holds an invalid commanded length (flag, length, rate)",
                      format_value(controlled) + ", " + format_value(length) + ", " + format_value(rate));
-  state.end_a_element = {controlled == 1.0, length, rate};
+  state.end_a_element = {controlled != 0.0, length, rate, controlled == 2.0};
   return size;
 }
 

@@ -2,14 +2,15 @@
 // accelerations and friction anchors of one line, bit for bit, so that a restored run continues
 // exactly as the uninterrupted one. A model-wide checkpoint concatenates these records.
 //
-// Record layout (version 2), every field little-endian whatever the host:
+// Record layout (version 3), every field little-endian whatever the host:
 //   bytes 0-3    magic "CDLS"
 //   bytes 4-7    format version, uint32 (2)
 //   bytes 8-11   number of DOFs n (3 per node), uint32
 //   bytes 12-15  number of friction-anchor values m (0, or 2 per node), uint32
 //   then         q (n), v (n), a (n), anchors (m): IEEE-754 binary64, 8 bytes each
-//   then         the End-A element's commanded length: controlled (1.0 or 0.0), length (m),
-//                rate (m/s), binary64 (version 2: CONTROL).
+//   then         the line's commanded length: a flag (0.0 none, 1.0 the End-A element's, 2.0
+//                the whole line's), length (m), rate (m/s), binary64 (version 2: CONTROL;
+//                version 3 adds the flag 2.0, a host's whole-line length). Version 2 is read.
 #pragma once
 
 #include <cstddef>
@@ -21,7 +22,9 @@
 
 namespace cabledyn::dynamics {
 
-inline constexpr std::uint32_t kLineStateFormatVersion = 2;
+inline constexpr std::uint32_t kLineStateFormatVersion = 3;
+/// Version 2 records (no whole-line length) are still read.
+inline constexpr std::uint32_t kOldestLineStateFormatVersion = 2;
 
 /// The sizes a record must have for a given line.
 struct LineStateShape {

@@ -27,9 +27,12 @@ double band_inf_norm(const math::BandMatrix& matrix) {
 line::ElementLength alpha_level_element(const line::TensionLine& line, const GeneralisedAlpha& s,
                                         const line::ElementLength& committed, const line::ElementLength& next) {
   if (!next.controlled) return {};
-  const line::ElementLength from = committed.controlled ? committed : line.end_a_element();
+  // Not yet commanded: the line's own length (the End-A element's or, whole-line, the line's).
+  line::ElementLength from = committed;
+  if (!committed.controlled || committed.whole_line != next.whole_line)
+    from = next.whole_line ? line::ElementLength{true, line.unstretched_length(), 0.0, true} : line.end_a_element();
   return {true, (1.0 - s.alpha_f) * next.length + s.alpha_f * from.length,
-          (1.0 - s.alpha_f) * next.rate + s.alpha_f * from.rate};
+          (1.0 - s.alpha_f) * next.rate + s.alpha_f * from.rate, next.whole_line};
 }
 
 void assign_state(const TensionLineState& from, TensionLineState& to) {
@@ -47,7 +50,8 @@ EndMotions interpolate(const EndMotions& start, const EndMotions& end, double s)
                      (1.0 - s) * a.acceleration + s * b.acceleration};
   };
   line::ElementLength element = end.end_a_element;
-  if (start.end_a_element.controlled && end.end_a_element.controlled) {
+  if (start.end_a_element.controlled && end.end_a_element.controlled &&
+      start.end_a_element.whole_line == end.end_a_element.whole_line) {
     element.length = (1.0 - s) * start.end_a_element.length + s * end.end_a_element.length;
     element.rate = (1.0 - s) * start.end_a_element.rate + s * end.end_a_element.rate;
   }

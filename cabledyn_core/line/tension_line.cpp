@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "cabledyn_core/base/errors.hpp"
@@ -76,6 +77,12 @@ TensionLine::TensionLine(std::string name, const std::vector<LineSection>& secti
   }
 
   end_a_base_length_ = elements_.front().params.unstretched_length;
+  meshed_length_ = total_length_;
+  host_axial_stiffness_ = std::numeric_limits<double>::quiet_NaN();
+  for (const TensionElementData& e : elements_) {
+    meshed_element_length_.push_back(e.params.unstretched_length);
+    section_axial_stiffness_.push_back(e.params.axial_stiffness);
+  }
   const int nodes = node_count();
   contact_k_.assign(nodes, 0.0);
   contact_c_.assign(nodes, 0.0);
@@ -100,8 +107,98 @@ double TensionLine::contact_stiffness_of(int i, double length_a) const {
 }
 
 double TensionLine::contact_stiffness_in(int i, const EvaluationOptions& options) const {
-  if (i > 1 || !options.end_a_element.controlled) return contact_k_[i];
-  return contact_stiffness_of(i, options.end_a_element.length);
+  const ElementLength& command = options.end_a_element;
+  if (command.controlled && command.whole_line) return scaled_contact_stiffness(i, command.length / meshed_length_);
+  if (i > 1 || !command.controlled) return contact_k_[i];
+  return contact_stiffness_of(i, command.length);
+}
+
+double TensionLine::scaled_contact_stiffness(int i, double scale) const {
+  if (!environment_.has_seabed()) return 0.0;
+  const bool has_left = i > 0, has_right = i < element_count();
+  return load::nodal_contact_stiffness(environment_.seabed_stiffness,
+                                       has_left ? elements_[i - 1].hydro.diameter : 0.0,
+                                       has_left ? meshed_element_length_[i - 1] * scale : 0.0,
+                                       has_right ? elements_[i].hydro.diameter : 0.0,
+                                       has_right ? meshed_element_length_[i] * scale : 0.0);
+}
+
+void TensionLine::update_length_dependents(int first_node, int last_node) {
+  total_length_ = 0.0;
+  largest_element_weight_ = 0.0;
+  for (std::size_t e = 0; e < elements_.size(); ++e) {
+    const TensionElementData& element = elements_[e];
+    total_length_ += element.params.unstretched_length;
+    node_arc_length_[e + 1] = total_length_;
+    largest_element_weight_ =
+        std::max(largest_element_weight_, std::abs(element.submerged_weight) * element.params.unstretched_length);
+  }
+  if (!environment_.has_seabed()) return;
+  const double ratio = environment_.seabed_damping / environment_.seabed_stiffness;
+  for (int i = first_node; i <= std::min(last_node, node_count() - 1); ++i) {
+    contact_k_[i] = contact_stiffness_of(i, elements_.front().params.unstretched_length);
+    contact_c_[i] = contact_k_[i] * ratio;
+  }
+}
+
+ElementLength TensionLine::commanded_length() const noexcept {
+  if (whole_line_controlled_) return {true, total_length_, whole_line_rate_, true};
+  return end_a_element();
+}
+
+void TensionLine::set_commanded_length(const ElementLength& command) {
+  if (!command.controlled) {
+    if (!whole_line_controlled_) return;
+    // Back on the meshed lengths (a restored state from before a whole-line command).
+    for (std::size_t e = 0; e < elements_.size(); ++e) {
+      elements_[e].params.unstretched_length = meshed_element_length_[e];
+      elements_[e].params.unstretched_length_rate = 0.0;
+    }
+    whole_line_controlled_ = false;
+    whole_line_rate_ = 0.0;
+    update_length_dependents(0, node_count() - 1);
+    return;
+  }
+  if (!command.whole_line) {
+    if (whole_line_controlled_)
+      throw InputError(name_, "End-A element unstretched length",
+                       "cannot be commanded on a line whose whole length a host sets");
+    set_end_a_element(command.length, command.rate);
+    return;
+  }
+  if (end_a_controlled_)
+    throw InputError(name_, "unstretched length", "cannot be set for the whole line: its End-A element is controlled (CONTROL)");
+  if (!std::isfinite(command.length) || !(command.length > 0.0))
+    throw InputError(name_, "unstretched length", "must be positive and finite (meshed " + format_value(meshed_length_) + " m)",
+                     format_value(command.length));
+  require_finite(command.rate, name_, "unstretched-length rate");
+  // The same products as the evaluation override, so a set length and an override agree bit for bit.
+  const double scale = command.length / meshed_length_, rate_scale = command.rate / meshed_length_;
+  for (std::size_t e = 0; e < elements_.size(); ++e) {
+    elements_[e].params.unstretched_length = meshed_element_length_[e] * scale;
+    elements_[e].params.unstretched_length_rate = meshed_element_length_[e] * rate_scale;
+  }
+  whole_line_controlled_ = true;
+  whole_line_rate_ = command.rate;
+  update_length_dependents(0, node_count() - 1);
+  total_length_ = command.length;  // the commanded value itself, not the sum's round-off
+}
+
+void TensionLine::set_axial_stiffness(double axial_stiffness) {
+  if (!std::isfinite(axial_stiffness) || !(axial_stiffness > 0.0))
+    throw InputError(name_, "EA", "must be positive and finite", format_value(axial_stiffness));
+  for (TensionElementData& e : elements_) e.params.axial_stiffness = axial_stiffness;
+  largest_axial_stiffness_ = axial_stiffness;
+  host_axial_stiffness_ = axial_stiffness;
+}
+
+void TensionLine::reset_axial_stiffness() {
+  largest_axial_stiffness_ = 0.0;
+  for (std::size_t e = 0; e < elements_.size(); ++e) {
+    elements_[e].params.axial_stiffness = section_axial_stiffness_[e];
+    largest_axial_stiffness_ = std::max(largest_axial_stiffness_, section_axial_stiffness_[e]);
+  }
+  host_axial_stiffness_ = std::numeric_limits<double>::quiet_NaN();
 }
 
 ElementLength TensionLine::end_a_element() const noexcept {
@@ -110,6 +207,9 @@ ElementLength TensionLine::end_a_element() const noexcept {
 }
 
 void TensionLine::set_end_a_element(double length, double rate) {
+  if (whole_line_controlled_)
+    throw InputError(name_, "End-A element unstretched length",
+                     "cannot be commanded on a line whose whole length a host sets");
   if (!std::isfinite(length) || !(length > 0.0))
     throw InputError(name_, "End-A element unstretched length",
                      "must stay positive (meshed " + format_value(end_a_base_length_) +
@@ -173,14 +273,27 @@ void TensionLine::evaluate(const LineKinematicsView& state, std::span<const env:
   const load::FluidProperties fluid_properties{environment_.water_density, environment_.gravity};
   const bool hydro = options.hydrodynamics && !fluid.empty();
 
-  // The End-A element at an overridden length (a controlled line's step, at its alpha level).
+  // The End-A element at an overridden length (a controlled line's step, at its alpha level),
+  // or every element scaled from its meshed length (a whole-line command).
+  const ElementLength& command = options.end_a_element;
+  const bool whole_line = command.controlled && command.whole_line;
+  const double scale = whole_line ? command.length / meshed_length_ : 1.0;
+  const double rate_scale = whole_line ? command.rate / meshed_length_ : 0.0;
   TensionElementData end_a = elements_.front();
-  if (options.end_a_element.controlled) {
-    end_a.params.unstretched_length = options.end_a_element.length;
-    end_a.params.unstretched_length_rate = options.end_a_element.rate;
+  if (command.controlled && !whole_line) {
+    end_a.params.unstretched_length = command.length;
+    end_a.params.unstretched_length_rate = command.rate;
   }
+  TensionElementData scaled;
   for (int e = 0; e < element_count(); ++e) {
-    const TensionElementData& element = e == 0 ? end_a : elements_[e];
+    const TensionElementData* chosen = e == 0 ? &end_a : &elements_[e];
+    if (whole_line) {
+      scaled = elements_[e];
+      scaled.params.unstretched_length = meshed_element_length_[e] * scale;
+      scaled.params.unstretched_length_rate = meshed_element_length_[e] * rate_scale;
+      chosen = &scaled;
+    }
+    const TensionElementData& element = *chosen;
     const Vec6 q = state.q.segment<6>(3 * e);
     const Vec6 v = state.v.segment<6>(3 * e);
     const Vec6 a = state.a.segment<6>(3 * e);

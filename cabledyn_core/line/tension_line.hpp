@@ -105,10 +105,14 @@ struct FrictionEvaluation {
 
 /// The commanded unstretched length of a line's End-A element and its rate (CONTROL rows,
 /// spec "Active line control"); not controlled: the element keeps its meshed length.
+/// whole_line: the command is the whole line's unstretched length L and its rate instead (a
+/// host's uniform pay-out, MoorDyn's SetLineUnstretchedLength/Vel): every element e is scaled
+/// from its meshed length, L0_e = meshed_e (L / L_meshed), dL0_e/dt = meshed_e (dL/dt / L_meshed).
 struct ElementLength {
   bool controlled{false};
   double length{0.0};  ///< L0, m (> 0 when controlled)
   double rate{0.0};    ///< dL0/dt, m/s
+  bool whole_line{false};
 };
 
 struct EvaluationOptions {
@@ -159,6 +163,26 @@ class TensionLine {
   /// the meshed length. Throws InputError naming the line and the value, and leaves the line
   /// unchanged, unless length is positive and finite and rate finite.
   void set_end_a_element(double length, double rate);
+  /// The line's meshed unstretched length (the sum of its sections), m.
+  double meshed_length() const noexcept { return meshed_length_; }
+  /// The line's current command: the End-A element's (end_a_element()) or, once a whole-line
+  /// command was set, the whole line's length and rate (whole_line).
+  ElementLength commanded_length() const noexcept;
+  /// Sets a command: set_end_a_element for an End-A one; for a whole-line one every element is
+  /// scaled from its meshed length (ElementLength), with everything set_end_a_element lists
+  /// following (BA keeps its resolution). Not controlled: a whole-line line goes back to its
+  /// meshed lengths, any other is unchanged. Throws InputError
+  /// naming the line and the value, and leaves the line unchanged, unless the length is
+  /// positive and finite and the rate finite, or for a whole-line command on a line whose
+  /// End-A element is already controlled (or the other way round).
+  void set_commanded_length(const ElementLength& command);
+  /// Sets EA of every element (a host's SetLineConstantEA): the tension law uses it from now
+  /// on; BA keeps its resolution. Throws InputError naming the line unless positive and finite.
+  void set_axial_stiffness(double axial_stiffness);
+  /// The EA a host set (set_axial_stiffness), NaN while every element has its section's.
+  double host_axial_stiffness() const noexcept { return host_axial_stiffness_; }
+  /// Puts back each element's section EA (a restored state without a host EA).
+  void reset_axial_stiffness();
 
   /// DOF map that keeps every DOF (identity): for end-reaction derivatives.
   std::vector<int> all_dofs_map() const;
@@ -227,8 +251,14 @@ class TensionLine {
   /// Seabed normal stiffness of node i from its elements' diameters and tributary lengths;
   /// with the End-A element at length_a (m).
   double contact_stiffness_of(int i, double length_a) const;
-  /// Node i's contact stiffness in an evaluation (the End-A override moves nodes 0 and 1).
+  /// Node i's contact stiffness in an evaluation (the End-A override moves nodes 0 and 1, a
+  /// whole-line one every node).
   double contact_stiffness_in(int i, const EvaluationOptions& options) const;
+  /// Node i's contact stiffness with every element at meshed length times scale.
+  double scaled_contact_stiffness(int i, double scale) const;
+  /// Recomputes the node arc lengths, the line length, the largest element weight and the
+  /// contact shares of nodes first..last from the elements' current lengths.
+  void update_length_dependents(int first_node, int last_node);
 
   std::string name_;
   env::Environment environment_;
@@ -239,6 +269,12 @@ class TensionLine {
   double total_length_{0.0};
   double end_a_base_length_{0.0};
   bool end_a_controlled_{false};
+  bool whole_line_controlled_{false};
+  double whole_line_rate_{0.0};
+  double meshed_length_{0.0};
+  std::vector<double> meshed_element_length_;
+  std::vector<double> section_axial_stiffness_;  // per element, as meshed
+  double host_axial_stiffness_;                  // NaN: not set (initialised in the constructor)
   double largest_element_weight_{0.0};
   double largest_axial_stiffness_{0.0};
 };

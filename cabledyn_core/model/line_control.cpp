@@ -113,12 +113,26 @@ ControlCommand LineControl::at(int channel, double t) const {
 
 line::ElementLength LineControl::element_of_line(int k, double t) const {
   const int channel = channel_of_line(k);
-  if (channel == 0) return {};
+  if (channel == 0) {
+    if (static_cast<std::size_t>(k) >= laws_.size() || !laws_[static_cast<std::size_t>(k)].active) return {};
+    const LengthLaw& law = laws_[static_cast<std::size_t>(k)];
+    return {true, law.length + law.rate * (t - law.since), law.rate, true};
+  }
   const ControlCommand command = at(channel, t);
   return {true, base_lengths_[static_cast<std::size_t>(k)] + command.delta_length, command.delta_rate};
 }
 
 void LineControl::require_positive_lengths(double t) const {
+  for (std::size_t k = 0; k < laws_.size(); ++k) {
+    const LengthLaw& law = laws_[k];
+    const double length = law.length + law.rate * (t - law.since);
+    if (law.active && !(length > 0.0))
+      throw InputError(law.line, "unstretched length",
+                       "would reach " + format_value(length) + " m at t = " + format_value(t) + " s (set to " +
+                           format_value(law.length) + " m at t = " + format_value(law.since) + " s, rate " +
+                           format_value(law.rate) + " m/s); it must stay positive",
+                       format_value(length));
+  }
   for (const Channel& channel : channels_) {
     const ControlCommand command = at(channel.id, t);
     for (const int k : channel.lines)  // the message is built only for a refused command
@@ -172,7 +186,43 @@ void LineControl::begin_step(double t, double t_next) noexcept {
 
 void LineControl::commit() noexcept {
   committed_ = target_;
+  // The same expression as element_of_line at the step's end, so the law's anchor is the
+  // committed state's length bit for bit.
+  for (LengthLaw& law : laws_)
+    if (law.active) {
+      law.length = law.length + law.rate * (step_end_ - law.since);
+      law.since = step_end_;
+    }
   step_start_ = step_end_;
+}
+
+void LineControl::set_length_law(int k, const std::string& line, double length, double rate, double since) {
+  if (channel_of_line(k) != 0)
+    throw InputError(line, "unstretched length",
+                     "cannot be set for the whole line: its End-A element is on CONTROL channel " +
+                         std::to_string(channel_of_line(k)));
+  if (!std::isfinite(length) || !(length > 0.0))
+    throw InputError(line, "unstretched length", "must be positive and finite", format_value(length));
+  require_finite(rate, line, "unstretched-length rate");
+  require_finite(since, line, "time of the unstretched length");
+  if (laws_.size() <= static_cast<std::size_t>(k)) laws_.resize(static_cast<std::size_t>(k) + 1);
+  laws_[static_cast<std::size_t>(k)] = {true, length, rate, since, line};
+  any_length_law_ = true;
+}
+
+LineControl::LengthLaw LineControl::length_law(int k) const {
+  return static_cast<std::size_t>(k) < laws_.size() ? laws_[static_cast<std::size_t>(k)] : LengthLaw{};
+}
+
+void LineControl::restore_length_laws(const std::vector<line::ElementLength>& committed,
+                                      const std::vector<std::string>& lines, double t) {
+  laws_.assign(committed.size(), LengthLaw{});
+  any_length_law_ = false;
+  for (std::size_t k = 0; k < committed.size(); ++k)
+    if (committed[k].controlled && committed[k].whole_line) {
+      laws_[k] = {true, committed[k].length, committed[k].rate, t, lines.at(k)};
+      any_length_law_ = true;
+    }
 }
 
 void LineControl::discard_targets(double t) noexcept {

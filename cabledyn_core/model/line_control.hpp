@@ -5,7 +5,9 @@
 // (the C ABI's CableDyn_SetLineControl, OpenFAST's CableDeltaL / CableDeltaLdot): the committed
 // command at the model time and the target at the end of the step being taken, blended
 // linearly across it. This class holds the channels and their commands only; the model applies
-// them to its lines (model.cpp) and the line step takes them at its alpha level.
+// them to its lines (model.cpp) and the line step takes them at its alpha level. It also holds
+// a host's whole-line length laws (MoorDyn's SetLineUnstretchedLength/Vel), which the model
+// applies through the same path as a whole-line command (line::ElementLength::whole_line).
 #pragma once
 
 #include <span>
@@ -36,17 +38,21 @@ class LineControl {
               const std::string& file_label, const std::vector<int>& line_ids,
               const std::vector<double>& base_lengths);
 
-  bool empty() const noexcept { return channels_.empty(); }
+  /// Nothing commanded: no channel and no host whole-line length.
+  bool empty() const noexcept { return channels_.empty() && !any_length_law_; }
   bool from_file() const noexcept { return from_file_; }
   /// The highest ChannelID: the length of a host's command arrays (channel c at index c - 1).
   int channel_count() const noexcept { return static_cast<int>(committed_.size()); }
   /// The channel commanding line k's End-A element (0: none).
-  int channel_of_line(int k) const { return line_channel_.at(static_cast<std::size_t>(k)); }
+  int channel_of_line(int k) const {
+    return static_cast<std::size_t>(k) < line_channel_.size() ? line_channel_[static_cast<std::size_t>(k)] : 0;
+  }
 
   /// The command of a channel at time t: the controlFile's interpolation; from a host, the
   /// committed command up to the step's start and its blend toward the target across the step.
   ControlCommand at(int channel, double t) const;
-  /// Line k's End-A element at time t: controlled, L0_base + Delta L and the rate.
+  /// Line k's command at time t: in a channel, its End-A element L0_base + Delta L and the
+  /// rate; under a host's whole-line length law, L(t) = L_s + v (t - t_s) and v (whole_line).
   line::ElementLength element_of_line(int k, double t) const;
   /// Throws InputError naming the line, the channel, the command and the time if a command at t
   /// makes a controlled element's length non-positive.
@@ -75,6 +81,28 @@ class LineControl {
   /// The lines (indices) channel c commands.
   const std::vector<int>& lines_of(int channel) const;
 
+  // ---- A host's whole-line unstretched length (MoorDyn's SetLineUnstretchedLength / Vel,
+  // docs/line_control.md "Whole-line length"): line k follows L(t) = length + rate (t - since)
+  // from the model time `since` on, every element scaled from its meshed length. The law is
+  // re-anchored at every commit (length at the committed time, since = that time), so the
+  // committed state's length and rate restore it exactly (restore_length_laws).
+  struct LengthLaw {
+    bool active{false};
+    double length{0.0};  ///< m, at `since`
+    double rate{0.0};    ///< m/s
+    double since{0.0};   ///< s
+    std::string line;    ///< the line's name in messages
+  };
+  /// Sets line k's law. Throws InputError naming the line for a line in a CONTROL channel, a
+  /// non-positive or non-finite length or a non-finite rate; nothing changes then.
+  void set_length_law(int k, const std::string& line, double length, double rate, double since);
+  /// Line k's law (inactive when none was set).
+  LengthLaw length_law(int k) const;
+  /// The laws of a restored state: line k's from its committed command when that is a
+  /// whole-line one (anchored at t), none otherwise.
+  void restore_length_laws(const std::vector<line::ElementLength>& committed, const std::vector<std::string>& lines,
+                           double t);
+
  private:
   struct Channel {
     int id{0};
@@ -92,6 +120,8 @@ class LineControl {
   bool from_file_{false};
   std::string file_label_;
   std::vector<ControlCommand> committed_, target_;  // host commands by channel - 1
+  std::vector<LengthLaw> laws_;  // by model line index (sized on first use)
+  bool any_length_law_{false};
   double step_start_{0.0}, step_end_{0.0};
 };
 

@@ -3,7 +3,9 @@
 // end tension reaches a threshold, whichever comes first, onto a reserve free point allocated
 // here at construction. From then on the reserve point is a junction of the monolithic scheme
 // (model/line_system_dynamics.cpp) like any Free point: massless and without volume, so it
-// moves with the line ends it holds, whose end force it drives to zero.
+// moves with the line ends it holds, whose end force it drives to zero. A host's detachment
+// (MoorDyn's BreakLine: detach_line_end) does the same for one line end at once, onto a free
+// point appended to the model then; the checkpoint replays the detachments.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -236,6 +238,105 @@ void Model::set_failure_records(const std::vector<FailureRecord>& records) {
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t x, std::size_t y) { return records[x].time < records[y].time; });
   for (const std::size_t r : order) fire_failure(r, records[r].by_tension, records[r].time, &records[r].tensions);
+}
+
+int Model::detach_line_end(int point_id, int line_id) { return detach(point_id, line_id, nullptr); }
+
+int Model::detach(int point_id, int line_id, const HostDetachment* replay) {
+  const std::string line_text = "line " + std::to_string(line_id), point_text = "point " + std::to_string(point_id);
+  if (!spec_.failures.empty())
+    throw InputError(spec_.name, "line detachment",
+                     "is not available in a model with FAILURE rows (their replay owns which line end sits on "
+                     "which point)");
+  const int p = point_index(point_id);
+  if (p < 0) throw InputError(point_text, "detachment", "the point does not exist", std::to_string(point_id));
+  const int l = line_index(line_id);
+  if (l < 0 && hermite_line_index(line_id) >= 0)
+    throw InputError(line_text, "detachment", "is a bending cable (EI > 0): only EI = 0 lines detach");
+  if (l < 0) throw InputError(line_text, "detachment", "the line does not exist", std::to_string(line_id));
+  LineRuntime& runtime = *lines_[l];
+  const int end = runtime.point_a == p ? 0 : runtime.point_b == p ? 1 : -1;
+  if (end < 0) throw InputError(line_text, "detachment", "the line is not attached to " + point_text);
+  const bool end_b = end == 1;
+  const int failing_free = free_of_point_[p];
+  int slot = -1;
+  if (failing_free >= 0) {
+    const auto& attachments = free_points_[failing_free].attachments;
+    for (std::size_t k = 0; k < attachments.size(); ++k)
+      if (attachments[k].line == l && attachments[k].end_b == end_b) slot = static_cast<int>(k);
+    if (attachments.size() == 1 && !(free_points_[failing_free].params.mass > 0.0))
+      throw InputError(point_text, "detachment",
+                       "would leave this massless Free point without lines, with nothing to move it");
+  }
+  int largest_id = 0;
+  for (const PointSpec& point : spec_.points) largest_id = std::max(largest_id, point.id);
+  const double tension = replay ? replay->tension : line_results_[l].end_force.segment<3>(3 * end).norm();
+  const double time = replay ? replay->time : time_;
+
+  // The new point: massless, no volume, at the point's motion now (a replay's is overwritten).
+  FreePoint free;
+  free.committed = point_motion(p, time_);
+  PointSpec reserve;
+  reserve.id = largest_id + 1;
+  reserve.kind = PointKind::kFree;
+  reserve.position = free.committed.position;
+  spec_.points.push_back(reserve);
+  PointResult result;
+  result.id = reserve.id;
+  result.kind = reserve.kind;
+  result.motion = free.committed;
+  point_results_.push_back(result);
+  body_of_point_.push_back(-1);
+  host_point_fluid_.samples.push_back(env::FluidSample{});
+  const int r = static_cast<int>(spec_.points.size()) - 1;
+  free.point = r;
+  free.name = "point " + std::to_string(reserve.id);
+  free.attachments.push_back({l, end_b});
+  free.force_floor = std::max(tension, runtime.line->largest_element_weight());
+  (end_b ? runtime.point_b : runtime.point_a) = r;
+  if (failing_free >= 0) {
+    auto& attachments = free_points_[failing_free].attachments;
+    attachments.erase(attachments.begin() + slot);
+  }
+  const auto at = std::lower_bound(system_lines_.begin(), system_lines_.end(), l);
+  if (at == system_lines_.end() || *at != l) system_lines_.insert(at, l);
+  free_of_point_.push_back(static_cast<int>(free_points_.size()));
+  free_points_.push_back(std::move(free));
+  host_detachments_.push_back({point_id, line_id, reserve.id, time, tension, slot});
+  if (!replay && messages_)
+    messages_->info("CableDyn: " + line_text + (end_b ? " End B" : " End A") + " detached from " + point_text +
+                    " at t = " + time_text(time) + " s onto new free point " + std::to_string(reserve.id) +
+                    " (host call), at tension " + io::format_es(tension, 12, 5, 3) + " N");
+  refresh_results();
+  return reserve.id;
+}
+
+void Model::undo_last_host_detachment() {
+  const HostDetachment detachment = host_detachments_.back();
+  const FreePoint& free = free_points_.back();  // the newest free point is the newest detachment's
+  const FreePoint::Attachment attachment = free.attachments.front();
+  const int p = point_index(detachment.point);
+  LineRuntime& runtime = *lines_[attachment.line];
+  (attachment.end_b ? runtime.point_b : runtime.point_a) = p;
+  if (free_of_point_[p] >= 0) {
+    auto& attachments = free_points_[free_of_point_[p]].attachments;
+    attachments.insert(attachments.begin() + detachment.attachment_slot, attachment);
+  }
+  free_points_.pop_back();
+  free_of_point_.pop_back();
+  spec_.points.pop_back();
+  point_results_.pop_back();
+  body_of_point_.pop_back();
+  host_point_fluid_.samples.pop_back();
+  const bool on_free = free_of_point_[runtime.point_a] >= 0 || free_of_point_[runtime.point_b] >= 0;
+  if (!on_free) system_lines_.erase(std::find(system_lines_.begin(), system_lines_.end(), attachment.line));
+  host_detachments_.pop_back();
+}
+
+void Model::set_host_detachments(const std::vector<HostDetachment>& detachments) {
+  while (!host_detachments_.empty()) undo_last_host_detachment();
+  for (const HostDetachment& detachment : detachments) detach(detachment.point, detachment.line, &detachment);
+  refresh_results();
 }
 
 }  // namespace cabledyn::model

@@ -185,7 +185,7 @@ void Model::solve_statics() {
   for (auto& runtime : lines_) {
     const line::ElementLength element = control_element(*runtime, 0.0);
     if (!element.controlled) continue;
-    runtime->line->set_end_a_element(element.length, element.rate);
+    runtime->line->set_commanded_length(element);
     runtime->committed.end_a_element = runtime->trial.end_a_element = element;
   }
   for (std::size_t k = 0; k < lines_.size(); ++k) {
@@ -289,10 +289,9 @@ void Model::refresh() {
 }
 
 void Model::refresh_results() {
-  // Outside a step a controlled line's own End-A length is its committed state's.
-  for (auto& runtime : lines_)
-    if (runtime->committed.end_a_element.controlled)
-      runtime->line->set_end_a_element(runtime->committed.end_a_element.length, runtime->committed.end_a_element.rate);
+  // Outside a step a controlled line's own End-A (or whole-line) length is its committed
+  // state's; an uncontrolled committed state puts a whole-line line back on its meshed lengths.
+  for (auto& runtime : lines_) runtime->line->set_commanded_length(runtime->committed.end_a_element);
   for (auto& point : point_results_) point.force.setZero();
   for (std::size_t k = 0; k < point_results_.size(); ++k)
     point_results_[k].motion = point_motion(static_cast<int>(k), time_);

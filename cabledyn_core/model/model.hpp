@@ -218,6 +218,18 @@ class Model {
   /// The CONTROL channels (model/line_control): a host sets their targets before advance().
   LineControl& line_control() noexcept { return control_; }
   const LineControl& line_control() const noexcept { return control_; }
+  // ---- A host's changes to a built EI = 0 line (model/line_host_changes.cpp; MoorDyn's
+  // SetLineUnstretchedLength/Vel and SetLineConstantEA; docs/line_control.md "Whole-line length").
+  /// From the model time t_s = time() on, line k's whole unstretched length follows
+  /// L(t) = length + rate (t - t_s), every element scaled from its meshed length (its mass,
+  /// weight and hydrodynamic lengths following, BA kept): the committed state takes L(t_s) and
+  /// the rate at once, and each step takes the law at its two ends, blended at its alpha level.
+  /// Throws InputError naming the line for a line on a CONTROL channel, a non-positive or
+  /// non-finite length or a non-finite rate (nothing changes then).
+  void set_line_length_law(int k, double length, double rate);
+  /// From now on every element of line k has this EA (BA keeps its resolution); NaN puts back
+  /// each element's section EA. Throws InputError naming the line for a value <= 0 or infinite.
+  void set_line_axial_stiffness(int k, double axial_stiffness);
   /// The junction scheme's committed state (model/model_checkpoint): each free point's motion
   /// (free points in POINTS order) and the memory a step reads, the refresh counters and each
   /// system line's cached condensed end stiffness with the dt it was formed at.
@@ -263,6 +275,27 @@ class Model {
   /// Resets the line ends to the deck's and replays the fired rows in firing order (the free
   /// points' and lines' committed states are the caller's to set after it).
   void set_failure_records(const std::vector<FailureRecord>& records);
+  /// A host's detachment (MoorDyn's BreakLine; model/line_failure.cpp, docs/line_failure.md
+  /// "Host detachment"): line `line`'s end on point `point` moved, at `time`, onto the new
+  /// massless free point `reserve_point` (ids).
+  struct HostDetachment {
+    int point{0};
+    int line{0};
+    int reserve_point{0};
+    double time{0.0};
+    double tension{0.0};    ///< N, |end force| at the detachment (the new point's force floor)
+    int attachment_slot{-1};  ///< where the end sat among a free point's attachments (-1: not free)
+  };
+  /// Detaches EI = 0 line line_id's end on point point_id now: a new massless, volume-less free
+  /// point is appended to points() at that point's current motion and takes the end, joining the
+  /// junction scheme from the next step. Returns the new point's id. Throws InputError naming the
+  /// point and the line for an unknown id, a bending cable, a line not attached to that point,
+  /// or a model with FAILURE rows (their replay owns the topology); nothing changes then.
+  int detach_line_end(int point_id, int line_id);
+  const std::vector<HostDetachment>& host_detachments() const noexcept { return host_detachments_; }
+  /// Undoes every host detachment (newest first) and replays these in order (a restore; the
+  /// states are the caller's to set after it). Throws InputError as detach_line_end does.
+  void set_host_detachments(const std::vector<HostDetachment>& detachments);
 
  private:
   struct LineRuntime;
@@ -302,6 +335,8 @@ class Model {
   void build_failures();
   void check_failures();
   void fire_failure(std::size_t row, bool by_tension, double time, const std::vector<double>* replay_tensions);
+  void undo_last_host_detachment();
+  int detach(int point_id, int line_id, const HostDetachment* replay);
 
   ModelSpec spec_;
   std::shared_ptr<env::HostFluidField> host_fluid_;  // spec_.sea when a host samples the fluid
@@ -332,6 +367,7 @@ class Model {
   std::vector<FailureRuntime> failures_;
   std::vector<FailureEvent> failure_events_;
   std::unique_ptr<InitialTopology> initial_topology_;  // the deck's line ends, for replay
+  std::vector<HostDetachment> host_detachments_;
 };
 
 }  // namespace cabledyn::model

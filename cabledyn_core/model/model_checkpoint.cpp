@@ -1,9 +1,11 @@
 #include "cabledyn_core/model/model_checkpoint.hpp"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -59,7 +61,8 @@ class Fingerprint {
 
 // The committed motion of point k as the model uses it.
 dynamics::EndMotion point_motion(const Model& model, std::size_t k) {
-  if (model.host_motion().active()) return model.host_motion().current(k);
+  // A point a host detachment added after the host motion started is a free point: its own.
+  if (model.host_motion().active() && k < model.host_motion().point_count()) return model.host_motion().current(k);
   return model.points()[k].motion;
 }
 
@@ -80,8 +83,10 @@ std::uint64_t fnv1a64(std::span<const std::uint8_t> bytes, std::uint64_t hash) n
 std::uint64_t model_fingerprint(const Model& model) {
   const ModelSpec& spec = model.spec();
   Fingerprint f;
-  f.add(static_cast<int>(spec.points.size()));
-  for (const PointSpec& point : spec.points) {
+  // The points a host detachment appended are state (the detachment part), not the model.
+  const std::size_t deck_points = spec.points.size() - model.host_detachments().size();
+  f.add(static_cast<int>(deck_points));
+  for (const PointSpec& point : std::span<const PointSpec>(spec.points.data(), deck_points)) {
     f.add(point.id);
     f.add(static_cast<int>(point.kind));
     for (int k = 0; k < 3; ++k) f.add(point.position[k]);
@@ -274,12 +279,62 @@ std::size_t extension_size(const Model& model) {
   return size + 8 + 8 * kFluidSampleValues * model.points().size();
 }
 
+// The host-detachment part (format 5, after the header): the count, then per detachment the
+// point, line and new point ids, the attachment slot, the time and the end tension.
+constexpr std::size_t kDetachmentSize = 4 * 4 + 2 * 8;
+std::size_t detachment_size(const Model& model) { return 4 + model.host_detachments().size() * kDetachmentSize; }
+
+void write_detachments(const Model& model, std::vector<std::uint8_t>& out) {
+  put_u32(static_cast<std::uint32_t>(model.host_detachments().size()), out);
+  for (const Model::HostDetachment& d : model.host_detachments()) {
+    put_u32(static_cast<std::uint32_t>(d.point), out);
+    put_u32(static_cast<std::uint32_t>(d.line), out);
+    put_u32(static_cast<std::uint32_t>(d.reserve_point), out);
+    put_u32(static_cast<std::uint32_t>(d.attachment_slot), out);
+    put_f64(d.time, out);
+    put_f64(d.tension, out);
+  }
+}
+
+// Reads the host-detachment part at offset (advanced past it); validated, the model untouched.
+std::vector<Model::HostDetachment> read_detachments(std::span<const std::uint8_t> record, std::size_t body,
+                                                    std::size_t& offset) {
+  if (body - offset < 4) throw InputError(kObject, "size", "ends before the host detachment record");
+  const std::uint32_t count = get_u32(record.data() + offset);
+  offset += 4;
+  if ((body - offset) / kDetachmentSize < count)
+    throw InputError(kObject, "host detachment count", "is larger than the record holds", std::to_string(count));
+  std::vector<Model::HostDetachment> detachments(count);
+  for (Model::HostDetachment& d : detachments) {
+    d.point = static_cast<int>(get_u32(record.data() + offset));
+    d.line = static_cast<int>(get_u32(record.data() + offset + 4));
+    d.reserve_point = static_cast<int>(get_u32(record.data() + offset + 8));
+    d.attachment_slot = static_cast<int>(get_u32(record.data() + offset + 12));
+    d.time = get_f64(record.data() + offset + 16);
+    d.tension = get_f64(record.data() + offset + 24);
+    offset += kDetachmentSize;
+    if (!std::isfinite(d.time) || !std::isfinite(d.tension) || d.tension < 0.0)
+      throw InputError(kObject, "host detachment of line " + std::to_string(d.line), "has a non-finite time or tension");
+  }
+  return detachments;
+}
+
+bool same_detachments(const std::vector<Model::HostDetachment>& a, const std::vector<Model::HostDetachment>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    if (a[k].point != b[k].point || a[k].line != b[k].line || a[k].reserve_point != b[k].reserve_point ||
+        a[k].attachment_slot != b[k].attachment_slot || a[k].time != b[k].time || a[k].tension != b[k].tension)
+      return false;
+  return true;
+}
+
 std::size_t record_size(const Model& model, std::uint32_t version) {
   std::size_t size = kHeaderSize + model.points().size() * kValuesPerPoint * 8 + kChecksumSize +
                      failure_size(model) + (version >= 4 ? host_fluid_size(model) : 0) +
                      junction_size(model.junction_memory());
   for (const LineResult& line : model.lines())
     size += dynamics::line_state_record_size(dynamics::line_state_shape(*line.line));
+  if (version >= 5) size += 8 * model.lines().size() + detachment_size(model);  // host EA, detachments
   return version >= 3 ? size + extension_size(model) : size;
 }
 
@@ -364,12 +419,14 @@ std::vector<std::uint8_t> save_state(const Model& model) {
   put_f64(model.time(), out);
   put_u32(static_cast<std::uint32_t>(model.points().size()), out);
   put_u32(static_cast<std::uint32_t>(model.lines().size()), out);
+  write_detachments(model, out);
   for (std::size_t k = 0; k < model.points().size(); ++k) {
     const dynamics::EndMotion motion = point_motion(model, k);
     for (const Eigen::Vector3d* v : {&motion.position, &motion.velocity, &motion.acceleration})
       for (int c = 0; c < 3; ++c) put_f64((*v)[c], out);
   }
   for (const LineResult& line : model.lines()) dynamics::write_line_state(*line.state, out);
+  for (const LineResult& line : model.lines()) put_f64(line.line->host_axial_stiffness(), out);
   write_failures(model, out);
   const Model::JunctionMemory memory = model.junction_memory();
   put_u32(static_cast<std::uint32_t>(memory.free_points.size()), out);
@@ -395,7 +452,8 @@ namespace {
 // the model. Throws before changing anything but the model's failure state (the caller's).
 void read_junction_and_apply(Model& model, std::span<const std::uint8_t> record, std::size_t body, std::size_t offset,
                              std::uint32_t version, double time, const std::vector<dynamics::EndMotion>& motions,
-                             const std::vector<dynamics::TensionLineState>& states) {
+                             const std::vector<dynamics::TensionLineState>& states,
+                             const std::vector<double>& host_axial_stiffness) {
   // Format 3 carries the bending cables and the host's point fluid after the junction part.
   const std::size_t extension = version >= 3 ? extension_size(model) : 0;
   if (body - offset < extension) throw InputError(kObject, "size", "ends before the bending-cable record");
@@ -445,13 +503,29 @@ void read_junction_and_apply(Model& model, std::span<const std::uint8_t> record,
 
   model.set_time(time);
   if (model.host_motion().active())
-    for (std::size_t k = 0; k < motions.size(); ++k) model.host_motion().set_current(k, motions[k]);
+    for (std::size_t k = 0; k < std::min(motions.size(), model.host_motion().point_count()); ++k)
+      model.host_motion().set_current(k, motions[k]);
   for (std::uint32_t k = 0; k < lines; ++k) dynamics::assign_state(states[k], model.committed_state(static_cast<int>(k)));
   model.set_junction_memory(memory);
   for (std::size_t k = 0; k < parsed.cables.size(); ++k) model.set_hermite_memory(static_cast<int>(k), parsed.cables[k]);
   model.set_host_point_fluid(std::move(parsed.fluid));
+  // A host's whole-line length laws follow the committed commands; its EA the host-EA part.
+  std::vector<line::ElementLength> commands;
+  std::vector<std::string> names;
+  for (std::uint32_t k = 0; k < lines; ++k) {
+    commands.push_back(states[k].end_a_element);
+    names.push_back("line " + std::to_string(model.lines()[k].id));
+  }
+  model.line_control().restore_length_laws(commands, names, time);
+  for (std::uint32_t k = 0; k < lines; ++k) model.set_line_axial_stiffness(static_cast<int>(k), host_axial_stiffness[k]);
   model.refresh();
 }
+}  // namespace
+
+namespace {
+// The rest of a restore once the record's host detachments are the model's.
+void restore_after_detachments(Model& model, std::span<const std::uint8_t> record, std::uint32_t version,
+                               std::size_t body, std::size_t offset);
 }  // namespace
 
 void restore_state(Model& model, std::span<const std::uint8_t> record) {
@@ -466,7 +540,6 @@ void restore_state(Model& model, std::span<const std::uint8_t> record) {
                                                     std::to_string(kOldestCheckpointFormatVersion) + " to " +
                                                     std::to_string(kCheckpointFormatVersion) + ")",
                      std::to_string(version));
-  const std::size_t expected_size = record_size(model, version);
   const std::uint64_t stated = get_u64(record.data() + 8);
   if (stated != record.size())
     throw InputError(kObject, "size", "differs from the size its header states (truncated or padded?)",
@@ -479,6 +552,33 @@ void restore_state(Model& model, std::span<const std::uint8_t> record) {
   if (fingerprint != model_fingerprint(model))
     throw InputError(kObject, "model fingerprint",
                      "is that of another model (a checkpoint restores only into a model of the same deck)");
+  // Format 5: the host's detachments, replayed first (they add points); undone on failure.
+  std::size_t offset = kHeaderSize;
+  const std::vector<Model::HostDetachment> previous_detachments = model.host_detachments();
+  const std::vector<Model::HostDetachment> detachments =
+      version >= 5 ? read_detachments(record, body, offset) : std::vector<Model::HostDetachment>{};
+  const bool replay = !same_detachments(detachments, previous_detachments);
+  // A replay rebuilds the free points: their committed motions and point fluid are put back too.
+  const Model::JunctionMemory previous_memory = model.junction_memory();
+  const Model::HostPointFluid previous_point_fluid = model.host_point_fluid();
+  try {
+    if (replay) model.set_host_detachments(detachments);
+    restore_after_detachments(model, record, version, body, offset);
+  } catch (...) {
+    if (replay) {
+      model.set_host_detachments(previous_detachments);
+      model.set_junction_memory(previous_memory);
+      model.set_host_point_fluid(previous_point_fluid);
+      model.refresh();
+    }
+    throw;
+  }
+}
+
+namespace {
+void restore_after_detachments(Model& model, std::span<const std::uint8_t> record, std::uint32_t version,
+                               std::size_t body, std::size_t offset) {
+  const std::size_t expected_size = record_size(model, version);
   const std::uint32_t points = get_u32(record.data() + 32), lines = get_u32(record.data() + 36);
   if (points != model.points().size())
     throw InputError(kObject, "point count", mismatch(model.points().size(), points));
@@ -488,11 +588,10 @@ void restore_state(Model& model, std::span<const std::uint8_t> record) {
   // host-fluid part names its own mismatch: the whole size is checked after them (below); the
   // parts between are read with bounds.
   const bool failures = !model.spec().failures.empty();
-  if (record.size() < kHeaderSize + points * kValuesPerPoint * 8 + kChecksumSize)
+  if (record.size() < offset + points * kValuesPerPoint * 8 + kChecksumSize)
     throw InputError(kObject, "size", mismatch(expected_size, record.size()));
 
   // Parse everything into temporaries first: the model changes only when all of it is valid.
-  std::size_t offset = kHeaderSize;
   std::vector<dynamics::EndMotion> motions(points);
   for (dynamics::EndMotion& motion : motions)
     for (Eigen::Vector3d* v : {&motion.position, &motion.velocity, &motion.acceleration})
@@ -501,6 +600,18 @@ void restore_state(Model& model, std::span<const std::uint8_t> record) {
   for (std::uint32_t k = 0; k < lines; ++k) {
     const auto shape = dynamics::line_state_shape(*model.lines()[k].line);
     offset += dynamics::read_line_state(record.subspan(offset, body - offset), shape, states[k]);
+  }
+  // Format 5: the EA a host set on each line (NaN: the deck's); older records: the deck's.
+  std::vector<double> host_axial_stiffness(lines, std::numeric_limits<double>::quiet_NaN());
+  if (version >= 5) {
+    if (body - offset < 8 * static_cast<std::size_t>(lines)) throw InputError(kObject, "size", "ends before the host EA record");
+    for (std::uint32_t k = 0; k < lines; ++k, offset += 8) {
+      const double value = get_f64(record.data() + offset);
+      if (!std::isnan(value) && !(std::isfinite(value) && value > 0.0))
+        throw InputError(kObject, "host EA of line " + std::to_string(model.lines()[k].id), "is not NaN or positive",
+                         format_value(value));
+      host_axial_stiffness[k] = value;
+    }
   }
   const std::vector<Model::FailureRecord> failure_records = read_failures(model, record, body, offset);
   // The host-fluid part is the record's last: what is before it parses as format 3.
@@ -525,7 +636,7 @@ void restore_state(Model& model, std::span<const std::uint8_t> record) {
     if (failures && record.size() != record_size(model, version))
       throw InputError(kObject, "size", mismatch(record_size(model, version), record.size()));
     read_junction_and_apply(model, record, body_before_fluid, offset, version, get_f64(record.data() + 24), motions,
-                            states);
+                            states, host_axial_stiffness);
   } catch (...) {
     if (previous_fluid) *model.host_fluid() = *previous_fluid;
     if (failures) {
@@ -535,5 +646,7 @@ void restore_state(Model& model, std::span<const std::uint8_t> record) {
     throw;
   }
 }
+
+}  // namespace
 
 }  // namespace cabledyn::model

@@ -8,16 +8,22 @@
 // fired (their reserve points are free points), each bending cable's state, the host's
 // point fluid fields and the held samples of a host-sampled node fluid.
 //
-// Record layout (format version 4), every field little-endian whatever the host:
+// Record layout (format version 5), every field little-endian whatever the host:
 //   bytes 0-3     magic "CDCK"
-//   bytes 4-7     format version, uint32 (4)
+//   bytes 4-7     format version, uint32 (5)
 //   bytes 8-15    total record size in bytes, uint64 (checksum included)
 //   bytes 16-23   model fingerprint, uint64 (model_fingerprint)
 //   bytes 24-31   model time, binary64 (s)
 //   bytes 32-35   number of points P, uint32
 //   bytes 36-39   number of lines L, uint32
+//   then          (format 5) the host's detachments (Model::HostDetachment, MoorDyn's
+//                 BreakLine): their count B, uint32, then per detachment the point id, the line
+//                 id, the new point's id and the attachment slot, uint32 each, the time and the
+//                 end tension, binary64. Restoring replays them first: P counts their points
 //   then          P x 9 binary64: committed position, velocity, acceleration of each point
 //   then          L line state records ("CDLS", dynamics/line_state_io.hpp), in line order
+//   then          (format 5) L binary64: the EA a host set on each line (MoorDyn's
+//                 SetLineConstantEA; NaN: each element its section's)
 //   then          only in a model with FAILURE rows (docs/line_failure.md): the row count R,
 //                 uint32; per row its state, uint32 (0 not fired, 1 fired by FailTime, 2 by
 //                 FailTen), the time it fired, binary64, and per listed line the end tension it
@@ -43,9 +49,11 @@
 //                 points, and the other way round
 //   last 8 bytes  FNV-1a 64 checksum of every byte before it, uint64
 //
-// Format 3 is format 4 without the host-fluid part, format 2 also without the two last parts;
-// both are still restored (format 2 into a model without bending cables, the host point fluid
-// then off; neither into a model that reads host node samples).
+// Format 4 is format 5 without the host-detachment and host-EA parts (none; the deck's EA), format 3 also without
+// the host-fluid part, format 2 also without the two last parts; all are still restored (format
+// 2 into a model without bending cables, the host point fluid then off; neither 2 nor 3 into a
+// model that reads host node samples). A line's whole-line length (a host's, flag 2.0 in its
+// line record) restores the host's length law (model/line_control.hpp "LengthLaw").
 #pragma once
 
 #include <cstddef>
@@ -57,9 +65,9 @@
 
 namespace cabledyn::model {
 
-inline constexpr std::uint32_t kCheckpointFormatVersion = 4;
-/// Records of formats 2 (no bending cables, no host point fluid) and 3 (no host node fluid)
-/// are still restored.
+inline constexpr std::uint32_t kCheckpointFormatVersion = 5;
+/// Records of formats 2 (no bending cables, no host point fluid), 3 (no host node fluid) and
+/// 4 (no host EA) are still restored.
 inline constexpr std::uint32_t kOldestCheckpointFormatVersion = 2;
 
 /// FNV-1a 64 of bytes, continuing from hash (the offset basis by default).

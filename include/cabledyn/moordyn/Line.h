@@ -24,19 +24,26 @@ int DECLDIR MoorDyn_GetLineN(MoorDynLine l, unsigned int* n);
 int DECLDIR MoorDyn_GetLineNumberNodes(MoorDynLine l, unsigned int* n);
 /** Unstretched length (m). */
 int DECLDIR MoorDyn_GetLineUnstretchedLength(MoorDynLine l, double* ul);
-/** Not built in CableDyn (line control): MOORDYN_NON_IMPLEMENTED. */
+/** After Init: the whole line's unstretched length is ul from now on, every segment ul / N,
+ *  at once (the next step starts from the current positions); the rate set before is kept.
+ *  Mass per unstretched metre stays. ul not positive and finite: MOORDYN_INVALID_VALUE; a
+ *  bending cable: MOORDYN_NON_IMPLEMENTED (docs/capi.md "Line setters"). */
 int DECLDIR MoorDyn_SetLineUnstretchedLength(MoorDynLine l, double ul);
-/** Not built in CableDyn (line control): MOORDYN_NON_IMPLEMENTED. */
+/** After Init: L(t) = L + v (t - now) from the current length L on, every segment alike; each
+ *  implicit step takes L at its ends, blended at its alpha level. Not finite:
+ *  MOORDYN_INVALID_VALUE; a bending cable: MOORDYN_NON_IMPLEMENTED. */
 int DECLDIR MoorDyn_SetLineUnstretchedLengthVel(MoorDynLine l, double v);
 /** 1 when every section of the line has a constant EA. */
 int DECLDIR MoorDyn_IsLineConstantEA(MoorDynLine l, int* b);
 /** The line's constant EA (N); MOORDYN_INVALID_VALUE if its sections differ. */
 int DECLDIR MoorDyn_GetLineConstantEA(MoorDynLine l, double* EA);
-/** Not supported (a built line's EA is fixed): MOORDYN_NON_IMPLEMENTED. */
+/** After Init: every segment's EA from now on (positive and finite, else
+ *  MOORDYN_INVALID_VALUE; BA unchanged); a bending cable: MOORDYN_NON_IMPLEMENTED. */
 int DECLDIR MoorDyn_SetLineConstantEA(MoorDynLine l, double EA);
 /** Pressure bending is not modelled: always 0. */
 int DECLDIR MoorDyn_IsLinePressBend(MoorDynLine l, int* b);
-/** Pressure bending is not modelled: 0 is accepted, 1 is MOORDYN_NON_IMPLEMENTED. */
+/** Pressure bending (which MoorDyn applies to EI = 0 lines too) is not built: 0 is
+ *  accepted, 1 is MOORDYN_NON_IMPLEMENTED. */
 int DECLDIR MoorDyn_SetLinePressBend(MoorDynLine l, int b);
 /** Internal pressure is not modelled: MOORDYN_NON_IMPLEMENTED. */
 int DECLDIR MoorDyn_SetLinePressInt(MoorDynLine l, const double* p);

@@ -118,7 +118,9 @@ MoorDynLine DECLDIR MoorDyn_GetLine(MoorDyn system, unsigned int l);
 int DECLDIR MoorDyn_GetFASTtens(MoorDyn system, const int* numLines, float FairHTen[],
                                 float FairVTen[], float AnchHTen[], float AnchVTen[]);
 
-/** Line failure is not built in CableDyn: MOORDYN_NON_IMPLEMENTED with a message. */
+/** After Init: detaches the line's end attached to that point onto a new massless free point
+ *  at the point's current motion (MoorDyn's copy keeps the point's mass). Not attached there, a
+ *  NULL or foreign handle: MOORDYN_INVALID_VALUE; a bending cable: MOORDYN_NON_IMPLEMENTED. */
 int DECLDIR MoorDyn_BreakLine(MoorDyn system, MoorDynPoint point, MoorDynLine line);
 
 /** The largest step CableDyn takes in one go: the deck's dtM (or dtOut, or 0.01 s); a

@@ -137,10 +137,21 @@ TEST(CapiPointFluid, FieldsAreCheckpointedAndAFreshHandleContinuesBitIdentically
   EXPECT_NE(std::memcmp(drifted.data(), uninterrupted.data(), drifted.size() * sizeof(double)), 0);
 }
 
-// Format 2 is format 4 without the bending-cable and point-fluid parts and the host node-fluid
-// part (model_checkpoint.hpp): 4 + sum over cables (4 + 8 (4 D + 12)) + 8 + 56 P bytes, then 4
+// Format 2 is format 5 without the host-detachment and host-EA parts, the bending-cable and
+// point-fluid parts and the host node-fluid part (model_checkpoint.hpp): 4 + sum over cables (4 + 8 (4 D + 12)) + 8 + 56 P bytes, then 4
 // (no host node fluid), before the checksum.
 std::vector<unsigned char> as_format_2(std::vector<unsigned char> record, std::size_t extension) {
+  // Format 5's parts go first: the host-detachment count after the 40-byte header and the
+  // host-EA values after the line records (8 per line).
+  const auto u32 = [&](std::size_t at) {
+    return static_cast<std::size_t>(record[at]) | static_cast<std::size_t>(record[at + 1]) << 8 |
+           static_cast<std::size_t>(record[at + 2]) << 16 | static_cast<std::size_t>(record[at + 3]) << 24;
+  };
+  const std::size_t points = u32(32), lines = u32(36);
+  record.erase(record.begin() + 40, record.begin() + 44);
+  std::size_t at = 40 + 72 * points;
+  for (std::size_t k = 0; k < lines; ++k) at += 16 + 8 * (3 * u32(at + 8) + u32(at + 12) + 3);
+  record.erase(record.begin() + static_cast<std::ptrdiff_t>(at), record.begin() + static_cast<std::ptrdiff_t>(at + 8 * lines));
   const std::size_t body = record.size() - 8 - extension;
   record.erase(record.begin() + static_cast<std::ptrdiff_t>(body), record.end());
   record[4] = 2;

@@ -37,7 +37,7 @@ TEST(LineStateIo, LayoutIsLittleEndianWithAVersionedHeader) {
   ASSERT_EQ(blob.size(), line_state_record_size({6, 4}));
   EXPECT_EQ(blob.size(), 16u + 8u * (18u + 4u + 3u));  // q v a, anchors, End-A element
   EXPECT_EQ(std::memcmp(blob.data(), "CDLS", 4), 0);
-  EXPECT_EQ(blob[4], 2);  // version 2 (the End-A element of CONTROL), little-endian
+  EXPECT_EQ(blob[4], 3);  // version 3 (CONTROL's End-A element, a host's whole line), little-endian
   EXPECT_EQ(blob[5] | blob[6] | blob[7], 0);
   EXPECT_EQ(blob[8], 6);
   EXPECT_EQ(blob[12], 4);
@@ -70,7 +70,7 @@ TEST(LineStateIo, TheEndAElementLengthRoundTripsAndAnInvalidOneIsRefused) {
   EXPECT_EQ(back.end_a_element.rate, -0.125);
   state.end_a_element = {true, -1.0, 0.0};
   EXPECT_EQ(error_of(serialize_line_state(state), {6, 0}),
-            "line state record: holds an invalid End-A element length (flag, length, rate) (value: 1, -1, 0)");
+            "line state record: holds an invalid commanded length (flag, length, rate) (value: 1, -1, 0)");
 }
 
 TEST(LineStateIo, ConcatenatedRecordsAreReadOneByOne) {
@@ -93,7 +93,7 @@ TEST(LineStateIo, ForeignRecordsAreRefusedByName) {
   EXPECT_EQ(error_of(longer, {6, 4}), "line state record: is followed by 1 unread bytes");
   std::vector<std::uint8_t> version = blob;
   version[4] = 1;
-  EXPECT_EQ(error_of(version, {6, 4}), "line state record: has format version 1, this build reads 2");
+  EXPECT_EQ(error_of(version, {6, 4}), "line state record: has format version 1, this build reads 2 to 3");
   std::vector<std::uint8_t> magic = blob;
   magic[0] = 'X';
   EXPECT_EQ(error_of(magic, {6, 4}), "line state record: does not start with the magic \"CDLS\"");

@@ -220,8 +220,7 @@ TEST(MoorDynFaceArguments, FeaturesNotBuiltAnswerNonImplemented) {
   EXPECT_EQ(MoorDyn_SaveVTK(system.get(), "x.vtm"), MOORDYN_NON_IMPLEMENTED);
   EXPECT_EQ(MoorDyn_SaveLineVTK(line, "x.vtp"), MOORDYN_NON_IMPLEMENTED);
   EXPECT_EQ(MoorDyn_SavePointVTK(point, "x.vtp"), MOORDYN_NON_IMPLEMENTED);
-  EXPECT_EQ(MoorDyn_BreakLine(system.get(), point, line), MOORDYN_NON_IMPLEMENTED);
-  EXPECT_EQ(MoorDyn_SetLineUnstretchedLength(line, 900.0), MOORDYN_NON_IMPLEMENTED);
+  // BreakLine and the unstretched-length setters are built (moordyn_face_line_setters_test).
   EXPECT_EQ(MoorDyn_GetLineNodeDrag(line, 0, v3), MOORDYN_NON_IMPLEMENTED);
   EXPECT_EQ(MoorDyn_GetPointM(point, m3), MOORDYN_NON_IMPLEMENTED);
   EXPECT_EQ(MoorDyn_SetLinePressBend(line, 1), MOORDYN_NON_IMPLEMENTED);

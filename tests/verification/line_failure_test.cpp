@@ -303,7 +303,8 @@ TEST(LineFailure, CheckpointBeforeAndAfterTheFailureContinuesBitIdentically) {
   // A record whose FAILURE part says "fired" over a junction part that does not fit (the
   // checksum made good) is refused after the replay, and the replay is undone.
   std::vector<std::uint8_t> forged = before;
-  std::size_t offset = 40 + 9 * 8 * original->points().size();
+  // (format 5: the host-detachment count after the header, the host EA after the line records)
+  std::size_t offset = 40 + 4 + 9 * 8 * original->points().size() + 8 * original->lines().size();
   for (const LineResult& line : original->lines())
     offset += dynamics::line_state_record_size(dynamics::line_state_shape(*line.line));
   forged[offset + 4] = 1;  // row 1: fired by FailTime (its time field stays 0)

@@ -124,14 +124,19 @@ inline Eigen::Vector3d end_force(const LineView& line, int deck_end) {
   return line.end_force->segment<3>(core_end_b ? 3 : 0);
 }
 
-/// The id of the point at the deck's AttachA (end 0) or AttachB (end 1) of line handle l.
+/// The id of the point at the deck's AttachA (end 0) or AttachB (end 1) of line handle l now:
+/// after a MoorDyn_BreakLine the end sits on the new free point, which has no MoorDyn handle.
 inline int attached_point(const System& s, int handle_index, int deck_end) {
   const LineRef ref = line_ref(s, handle_index);
   const auto k = static_cast<std::size_t>(ref.index);
   const bool swapped = ref.bending ? s.hermite_swapped[k] : s.line_swapped[k];
   const int end_a = ref.bending ? s.spec.hermite_lines[k].end_a_point : s.spec.lines[k].end_a_point;
   const int end_b = ref.bending ? s.spec.hermite_lines[k].end_b_point : s.spec.lines[k].end_b_point;
-  return ((deck_end == 1) != swapped) ? end_b : end_a;
+  int point = ((deck_end == 1) != swapped) ? end_b : end_a;
+  if (!ref.bending)  // bending cables are never detached (BreakLine refuses them)
+    for (const model::Model::HostDetachment& d : s.model().host_detachments())
+      if (d.line == s.spec.lines[k].id && d.point == point) point = d.reserve_point;
+  return point;
 }
 
 template <class Body>

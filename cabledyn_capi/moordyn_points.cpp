@@ -29,7 +29,8 @@ int MoorDyn_GetPointType(MoorDynPoint point, int* t) {
     face::require_pointer(t, "MoorDyn_GetPointType", "t");
     using PK = cabledyn::model::PointKind;
     const PK kind = s.spec.points[k].kind;
-    *t = kind == PK::kFixed ? 1 : kind == PK::kFree ? 0 : -1;
+    // MoorDyn: 1 fixed (an anchor, or a point fixed to its body), 0 free, -1 coupled.
+    *t = kind == PK::kFixed || kind == PK::kBody ? 1 : kind == PK::kFree ? 0 : -1;
     return MOORDYN_SUCCESS;
   });
 }

@@ -94,6 +94,21 @@ TEST(MoorDynFaceLines, BothKindsAreMoorDynLinesInDeckOrderWithTheCoresNodes) {
   double length = 0.0;
   EXPECT_EQ(MoorDyn_GetLineUnstretchedLength(cable, &length), MOORDYN_SUCCESS);
   EXPECT_NEAR(length, 52.101 + 50.0 + 68.114, 1e-9);
+  // EA of either kind by its deck LINES position (the chain is the model's EI = 0 line 0 but
+  // MoorDyn's line 2), and the EI = 0 setter reaching the chain, not a line of that index.
+  double ea = 0.0;
+  int constant = -1;
+  EXPECT_EQ(MoorDyn_GetLineConstantEA(cable, &ea), MOORDYN_SUCCESS);
+  EXPECT_EQ(ea, 4.69e8);
+  EXPECT_EQ(MoorDyn_IsLineConstantEA(cable, &constant), MOORDYN_SUCCESS);
+  EXPECT_EQ(constant, 1);
+  EXPECT_EQ(MoorDyn_GetLineConstantEA(chain, &ea), MOORDYN_SUCCESS);
+  EXPECT_EQ(ea, 5.0e8);
+  EXPECT_EQ(MoorDyn_SetLineConstantEA(cable, 6.0e8), MOORDYN_NON_IMPLEMENTED);
+  EXPECT_EQ(MoorDyn_SetLineConstantEA(chain, 6.0e8), MOORDYN_SUCCESS);
+  EXPECT_EQ(MoorDyn_GetLineConstantEA(chain, &ea), MOORDYN_SUCCESS);
+  EXPECT_EQ(ea, 6.0e8);
+  EXPECT_EQ(MoorDyn_SetLineConstantEA(chain, 5.0e8), MOORDYN_SUCCESS);  // back to the deck's
 
   const model::HermiteLineResult& core_cable = core->hermite_lines()[0];
   const model::LineResult& core_chain = core->lines()[0];

@@ -216,12 +216,11 @@ TEST(MoorDynFaceArguments, FeaturesNotBuiltAnswerNonImplemented) {
   init_lines(system.get());
   MoorDynLine line = MoorDyn_GetLine(system.get(), 1);
   MoorDynPoint point = MoorDyn_GetPoint(system.get(), 4);
-  double v3[3], m3[3][3];
   EXPECT_EQ(MoorDyn_SaveVTK(system.get(), "x.vtm"), MOORDYN_NON_IMPLEMENTED);
   EXPECT_EQ(MoorDyn_SaveLineVTK(line, "x.vtp"), MOORDYN_NON_IMPLEMENTED);
   EXPECT_EQ(MoorDyn_SavePointVTK(point, "x.vtp"), MOORDYN_NON_IMPLEMENTED);
-  EXPECT_EQ(MoorDyn_BreakLine(system.get(), point, line), MOORDYN_NON_IMPLEMENTED);
-  EXPECT_EQ(MoorDyn_SetLineUnstretchedLength(line, 900.0), MOORDYN_NON_IMPLEMENTED);
+  // BreakLine and the setters are built (moordyn_face_line_setters_test), and so are the node
+  // load breakdowns and masses (node_loads_face_check).
   EXPECT_EQ(MoorDyn_SetLinePressBend(line, 1), MOORDYN_NON_IMPLEMENTED);
   EXPECT_EQ(MoorDyn_SetLinePressBend(line, 0), MOORDYN_SUCCESS);
 }

@@ -128,6 +128,10 @@ TEST(MoorDynFaceBodies, BodyDeckHasOneCoupledBodyOfSixCoupledDofs) {
   // A point handle is not a body handle.
   EXPECT_EQ(MoorDyn_GetBodyID(reinterpret_cast<MoorDynBody>(MoorDyn_GetPoint(system.get(), 4)), &id),
             MOORDYN_INVALID_VALUE);
+  // The body's fairlead is a point fixed to its body (MoorDyn's type 1), the anchor type 1 too.
+  int point_type = 0;
+  EXPECT_EQ(MoorDyn_GetPointType(MoorDyn_GetPoint(system.get(), 4), &point_type), MOORDYN_SUCCESS);
+  EXPECT_EQ(point_type, 1);
 }
 
 TEST(MoorDynFaceBodies, PureYawPlacesTheFairleadsOnTheClosedFormRotation) {

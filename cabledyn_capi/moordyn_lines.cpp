@@ -148,17 +148,15 @@ int MoorDyn_GetLineNodeWeight(MoorDynLine l, unsigned int i, double f[3]) {
     }
     // Before Init (no state), or a bending cable: half of each adjacent element's submerged
     // weight, fully immersed.
-    const auto half_weight = [&](int e) {
-      if (line.ref.bending) {
-        const auto& element = hermite_of(s, line.ref.index).line->elements()[e];
-        return 0.5 * element.submerged_weight * element.params.unstretched_length;
-      }
-      const auto& element = line_of(s, line.ref.index).line->elements()[e];
-      return 0.5 * element.submerged_weight * element.params.unstretched_length;
+    const auto node_weight = [&](const auto& elements) {
+      double weight = 0.0;
+      for (int e : {node - 1, node})
+        if (e >= 0 && e < static_cast<int>(line.segments))
+          weight += 0.5 * elements[e].submerged_weight * elements[e].params.unstretched_length;
+      return weight;
     };
-    double weight = 0.0;
-    if (node > 0) weight += half_weight(node - 1);
-    if (node < static_cast<int>(line.segments)) weight += half_weight(node);
+    const double weight = line.ref.bending ? node_weight(hermite_of(s, line.ref.index).line->elements())
+                                           : node_weight(line_of(s, line.ref.index).line->elements());
     write3(Eigen::Vector3d(0.0, 0.0, -weight), f);
     return MOORDYN_SUCCESS;
   });

@@ -20,27 +20,13 @@
 #include "cabledyn_core/model/deck_to_spec.hpp"
 #include "cabledyn_core/model/model.hpp"
 #include "cabledyn_core/model/node_loads.hpp"
+#include "moordyn_face_fixture.hpp"
+#include "moordyn_face_node_readers.hpp"
 
 namespace cabledyn::moordyn_test {
 namespace {
 
 const std::string kDeck = std::string(CABLEDYN_SOURCE_DIR) + "/tests/unit/moordyn_face/decks/cable_and_chain.dat";
-
-class Face {
- public:
-  explicit Face(const std::string& deck) : system_(MoorDyn_Create(deck.c_str())) {
-    if (system_) MoorDyn_SetVerbosity(system_, MOORDYN_NO_OUTPUT);
-  }
-  ~Face() {
-    if (system_) MoorDyn_Close(system_);
-  }
-  Face(const Face&) = delete;
-  Face& operator=(const Face&) = delete;
-  MoorDyn get() const { return system_; }
-
- private:
-  MoorDyn system_;
-};
 
 // The core model as MoorDyn_Init drives it: host motion at the deck positions, statics,
 // dynamics started, the bending cables without a factor kept across steps.
@@ -65,14 +51,8 @@ void init_at_deck(MoorDyn system) {
   ASSERT_EQ(MoorDyn_Init(system, x, nullptr), MOORDYN_SUCCESS);
 }
 
-Eigen::Vector3d get3(int (*getter)(MoorDynLine, unsigned, double*), MoorDynLine line, unsigned i) {
-  double v[3] = {NAN, NAN, NAN};
-  EXPECT_EQ(getter(line, i, v), MOORDYN_SUCCESS) << "node " << i;
-  return {v[0], v[1], v[2]};
-}
-
 TEST(MoorDynFaceLines, BothKindsAreMoorDynLinesInDeckOrderWithTheCoresNodes) {
-  Face face(kDeck);
+  SystemGuard face(kDeck);
   ASSERT_NE(face.get(), nullptr);
   init_at_deck(face.get());
   const auto core = core_model(kDeck);
@@ -167,7 +147,7 @@ TEST(MoorDynFaceLines, BothKindsAreMoorDynLinesInDeckOrderWithTheCoresNodes) {
 }
 
 TEST(MoorDynFaceLines, PointsCountTheEndsOfBothKindsInDeckOrder) {
-  Face face(kDeck);
+  SystemGuard face(kDeck);
   ASSERT_NE(face.get(), nullptr);
   init_at_deck(face.get());
   MoorDynLine cable = MoorDyn_GetLine(face.get(), 1), chain = MoorDyn_GetLine(face.get(), 2);
@@ -195,7 +175,7 @@ TEST(MoorDynFaceLines, PointsCountTheEndsOfBothKindsInDeckOrder) {
 }
 
 TEST(MoorDynFaceLines, ABendingCableGivesItsBendingForceAndRefusesTheDragFroudeKrylovSeabedSplitByName) {
-  Face face(kDeck);
+  SystemGuard face(kDeck);
   ASSERT_NE(face.get(), nullptr);
   init_at_deck(face.get());
   const auto core = core_model(kDeck);
@@ -222,20 +202,11 @@ TEST(MoorDynFaceLines, ABendingCableGivesItsBendingForceAndRefusesTheDragFroudeK
   EXPECT_EQ(MoorDyn_GetLineNodeDrag(chain, 3, v), MOORDYN_SUCCESS);
 }
 
-Eigen::Matrix3d node_mass(MoorDynLine line, unsigned i) {
-  double m[3][3];
-  EXPECT_EQ(MoorDyn_GetLineNodeM(line, i, m), MOORDYN_SUCCESS) << "node " << i;
-  Eigen::Matrix3d out;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) out(r, c) = m[r][c];
-  return out;
-}
-
 // A bending cable's net force and mass through the face are the core's committed dynamic force
 // (f_ext - f_int on the node positions) and translational lumped mass, in MoorDyn's order; the
 // point at its fairlead adds that end node's mass (MoorDyn's Point::getM).
 TEST(MoorDynFaceLines, ABendingCableGivesItsNodesNetForceAndMassInMoorDynOrder) {
-  Face face(kDeck);
+  SystemGuard face(kDeck);
   ASSERT_NE(face.get(), nullptr);
   init_at_deck(face.get());
   const auto core = core_model(kDeck);

@@ -15,6 +15,7 @@
 
 #include "cabledyn/moordyn/MoorDyn2.h"
 #include "moordyn_face_fixture.hpp"
+#include "moordyn_face_node_readers.hpp"
 
 namespace cabledyn::moordyn_test {
 namespace {
@@ -22,21 +23,6 @@ namespace {
 constexpr double kRho = 1025.0, kG = 9.80665;
 const std::string kCurrentDeck = std::string(CABLEDYN_SOURCE_DIR) + "/tests/unit/moordyn_face/decks/chain_in_current.dat";
 const std::string kBuoyDeck = std::string(CABLEDYN_SOURCE_DIR) + "/tests/unit/capi/decks/tethered_buoy.dat";
-
-using Getter = int (*)(MoorDynLine, unsigned, double*);
-Eigen::Vector3d get3(Getter getter, MoorDynLine line, unsigned i) {
-  double v[3] = {NAN, NAN, NAN};
-  EXPECT_EQ(getter(line, i, v), MOORDYN_SUCCESS) << "node " << i;
-  return {v[0], v[1], v[2]};
-}
-Eigen::Matrix3d mass_of(MoorDynLine line, unsigned i) {
-  double m[3][3];
-  EXPECT_EQ(MoorDyn_GetLineNodeM(line, i, m), MOORDYN_SUCCESS) << "node " << i;
-  Eigen::Matrix3d out;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) out(r, c) = m[r][c];
-  return out;
-}
 
 // The closed-form lumped mass of a half element of unstretched length l0 along unit t.
 Eigen::Matrix3d half_element_mass(double mass_per_length, double diameter, double ca_n, double ca_t, double l0,
@@ -101,7 +87,7 @@ TEST(MoorDynFaceNodeLoads, NodeMassIsTheClosedFormLumpedMassOfItsHalfElements) {
     Eigen::Matrix3d expected = Eigen::Matrix3d::Zero();
     if (i > 0) expected += half(i - 1, i);
     if (i < 20) expected += half(i, i + 1);
-    EXPECT_LT((mass_of(line, i) - expected).norm(), 1e-9 * expected.norm()) << "node " << i;
+    EXPECT_LT((node_mass(line, i) - expected).norm(), 1e-9 * expected.norm()) << "node " << i;
   }
   double m[3][3];
   EXPECT_EQ(MoorDyn_GetLineNodeM(line, 21, m), MOORDYN_INVALID_VALUE);

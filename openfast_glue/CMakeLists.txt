@@ -31,10 +31,16 @@ if(CABLEDYN_BUILD_TESTS)
   add_executable(oc3_surge_host_fortran "${PROJECT_SOURCE_DIR}/tests/integration/capi/oc3_surge_host.f90")
   target_link_libraries(oc3_surge_host_fortran PRIVATE cabledyn_fortran)
   target_compile_options(oc3_surge_host_fortran PRIVATE -std=f2008 -Wall -Werror)
+  # The checks the three adapter-core tests share (one module, built once).
+  add_library(cabledyn_md_test_checks STATIC "${PROJECT_SOURCE_DIR}/tests/integration/openfast_glue/md_test_checks.f90")
+  set_target_properties(cabledyn_md_test_checks PROPERTIES
+    Fortran_MODULE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/test_modules")
+  target_include_directories(cabledyn_md_test_checks INTERFACE "${CMAKE_CURRENT_BINARY_DIR}/test_modules")
+  target_compile_options(cabledyn_md_test_checks PRIVATE -std=f2008 -Wall -Werror)
   # OpenFAST's calling sequence replayed on the adapter core (tests/integration/openfast_glue).
   add_executable(md_core_replay_test
     "${PROJECT_SOURCE_DIR}/tests/integration/openfast_glue/md_core_replay_test.f90")
-  target_link_libraries(md_core_replay_test PRIVATE cabledyn_md_core)
+  target_link_libraries(md_core_replay_test PRIVATE cabledyn_md_core cabledyn_md_test_checks)
   # -Wno-(maybe-)uninitialized: gfortran warns on its own array temporaries (__var_N_mmb)
   # of derived types with allocatable components at -O3.
   target_compile_options(md_core_replay_test PRIVATE -std=f2008 -Wall -Werror
@@ -42,13 +48,13 @@ if(CABLEDYN_BUILD_TESTS)
   # ServoDyn's cable control through the adapter core against the driver's controlFile route.
   add_executable(md_core_control_test
     "${PROJECT_SOURCE_DIR}/tests/integration/openfast_glue/md_core_control_test.f90")
-  target_link_libraries(md_core_control_test PRIVATE cabledyn_md_core)
+  target_link_libraries(md_core_control_test PRIVATE cabledyn_md_core cabledyn_md_test_checks)
   target_compile_options(md_core_control_test PRIVATE -std=f2008 -Wall -Werror
     -Wno-uninitialized -Wno-maybe-uninitialized)
   # The host's fluid at the line nodes (OpenFAST's SeaState) through the adapter core.
   add_executable(md_core_fluid_test
     "${PROJECT_SOURCE_DIR}/tests/integration/openfast_glue/md_core_fluid_test.f90")
-  target_link_libraries(md_core_fluid_test PRIVATE cabledyn_md_core)
+  target_link_libraries(md_core_fluid_test PRIVATE cabledyn_md_core cabledyn_md_test_checks)
   target_compile_options(md_core_fluid_test PRIVATE -std=f2008 -Wall -Werror
     -Wno-uninitialized -Wno-maybe-uninitialized)
 endif()

@@ -8,6 +8,7 @@
 ! run without the commands is checked to differ by far more.
 ! usage: md_core_control_test <cabledyn driver> <scratch directory of this test>
 program md_core_control_test
+  use md_test_checks, only: check, finish
   use, intrinsic :: iso_c_binding, only: c_int8_t, c_double
   use cabledyn_md_kinematics, only: cd_md_motion
   use cabledyn_md_deck, only: cd_md_write_text, cd_md_delete_file
@@ -20,7 +21,6 @@ program md_core_control_test
   character(len=1024) :: driver, scratch
   character(len=:), allocatable :: host_deck, file_deck
   real(dp) :: file_tension(0:n_commits)
-  integer :: failures = 0
 
   if (command_argument_count() /= 2) stop 2
   call get_command_argument(1, driver)
@@ -36,22 +36,9 @@ program md_core_control_test
   call test_refusals()
   call cleanup()
 
-  if (failures > 0) then
-    write (*, '(i0, a)') failures, " check(s) failed"
-    stop 1
-  end if
-  write (*, '(a)') "md_core_control_test: all checks passed"
+  call finish("md_core_control_test")
 
 contains
-
-  subroutine check(ok, what)
-    logical, intent(in) :: ok
-    character(len=*), intent(in) :: what
-    if (.not. ok) then
-      failures = failures + 1
-      write (*, '("FAIL: ", a)') what
-    end if
-  end subroutine
 
   !> A 320 m chain from a Coupled fairlead (NodeA, so the End-A element is at the fairlead) to
   !> an anchor 300 m away in 50 m of water, its line on CONTROL channel 1.

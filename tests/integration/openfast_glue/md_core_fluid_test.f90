@@ -75,6 +75,7 @@ contains
 end module md_core_fluid_samplers
 
 program md_core_fluid_test
+  use md_test_checks, only: check, finish
   use md_core_fluid_samplers
   use, intrinsic :: iso_c_binding, only: c_ptr, c_null_ptr, c_int, c_int8_t, c_double, c_bool, c_char
   use cabledyn_capi
@@ -90,7 +91,6 @@ program md_core_fluid_test
   real(dp), parameter :: force_level = 1 - 0.4_dp / 1.4_dp
   character(len=1024) :: scratch
   character(len=:), allocatable :: plain_deck, current_deck, seastate_deck
-  integer :: failures = 0
 
   if (command_argument_count() /= 1) stop 2
   call get_command_argument(1, scratch)
@@ -105,22 +105,9 @@ program md_core_fluid_test
 
   call cd_md_delete_file(plain_deck)
   call cd_md_delete_file(current_deck)
-  if (failures > 0) then
-    write (*, '(i0, a)') failures, " check(s) failed"
-    stop 1
-  end if
-  write (*, '(a)') "md_core_fluid_test: all checks passed"
+  call finish("md_core_fluid_test")
 
 contains
-
-  subroutine check(ok, what)
-    logical, intent(in) :: ok
-    character(len=*), intent(in) :: what
-    if (.not. ok) then
-      failures = failures + 1
-      write (*, '("FAIL: ", a)') what
-    end if
-  end subroutine
 
   function deck_text(option_rows) result(text)
     character(len=*), intent(in) :: option_rows

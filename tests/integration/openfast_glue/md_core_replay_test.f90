@@ -8,6 +8,7 @@
 ! interpolation, central differences of CalcOutput for dY/du.
 ! usage: md_core_replay_test <deck without motionFile>
 program md_core_replay_test
+  use md_test_checks, only: check, finish
   use, intrinsic :: iso_c_binding, only: c_ptr, c_null_ptr, c_int, c_int8_t, c_double, c_bool
   use cabledyn_capi
   use cabledyn_md_kinematics
@@ -20,7 +21,6 @@ program md_core_replay_test
       2.6_dp, 4.50333210_dp, -70.0_dp, 2.6_dp, -4.50333210_dp, -70.0_dp], [3, 3])
   integer, parameter :: fairlead_blocks(3) = [2, 4, 6]
   character(len=1024) :: deck
-  integer :: failures = 0
 
   if (command_argument_count() /= 1) stop 2
   call get_command_argument(1, deck)
@@ -35,22 +35,9 @@ program md_core_replay_test
   call test_state_as_values()
   call test_channels()
 
-  if (failures > 0) then
-    write (*, '(i0, a)') failures, " check(s) failed"
-    stop 1
-  end if
-  write (*, '(a)') "md_core_replay_test: all checks passed"
+  call finish("md_core_replay_test")
 
 contains
-
-  subroutine check(ok, what)
-    logical, intent(in) :: ok
-    character(len=*), intent(in) :: what
-    if (.not. ok) then
-      failures = failures + 1
-      write (*, '("FAIL: ", a)') what
-    end if
-  end subroutine
 
   ! ---- the step rule: largest multiple of DT not above dtM, 0.1 s by default ------------------
   subroutine test_step_choice()

@@ -72,11 +72,11 @@ class HandleGuard {
   void* handle_{nullptr};
 };
 
-/// The host's coupled vectors of the OC3 example: the deck's blocks (anchors held) with the
-/// Vessel blocks (points 2, 4, 6: blocks 1, 3, 5) surged by x(t).
-struct Oc3Host {
+/// A host's coupled vectors seeded from CableDyn_GetCoupledMotion: q0 the initial positions,
+/// q, v, a what the host sends (q = q0 at rest until a derived host moves them).
+struct CoupledVectors {
   std::vector<double> q0, q, v, a;
-  explicit Oc3Host(void* handle) {
+  explicit CoupledVectors(void* handle) {
     int status = -1;
     const int n = CableDyn_NCoupledDOF(handle, &status);
     q0.assign(n, 0.0);
@@ -85,6 +85,12 @@ struct Oc3Host {
     CableDyn_GetCoupledMotion(handle, q0.data(), v.data(), a.data(), n, &status);
     q = q0;
   }
+};
+
+/// The host's coupled vectors of the OC3 example: the deck's blocks (anchors held) with the
+/// Vessel blocks (points 2, 4, 6: blocks 1, 3, 5) surged by x(t).
+struct Oc3Host : CoupledVectors {
+  using CoupledVectors::CoupledVectors;
   void at(double t) {
     const Surge s = oc3_surge(t);
     for (int block : {1, 3, 5}) {

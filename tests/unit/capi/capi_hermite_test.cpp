@@ -24,17 +24,8 @@ constexpr double kDt = 0.05;  // the deck's dtM
 
 // The host's motion of the two Coupled points (deck points 1 and 3, blocks 0 and 1): a surge
 // of 2 m and a heave of 1 m, ramped in over the first 4 s so the start is at rest.
-struct CablesHost {
-  std::vector<double> q0, q, v, a;
-  explicit CablesHost(void* handle) {
-    int status = -1;
-    const int n = CableDyn_NCoupledDOF(handle, &status);
-    q0.assign(n, 0.0);
-    v.assign(n, 0.0);
-    a.assign(n, 0.0);
-    CableDyn_GetCoupledMotion(handle, q0.data(), v.data(), a.data(), n, &status);
-    q = q0;
-  }
+struct CablesHost : CoupledVectors {
+  using CoupledVectors::CoupledVectors;
   void at(double t) {
     const Surge s = oc3_surge(t);  // the example's ramped sine: 5 m, 12 s
     for (int block = 0; block < 2; ++block) {

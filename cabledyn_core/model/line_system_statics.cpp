@@ -37,12 +37,16 @@ class FreePointStatics final : public statics::PointSystem {
                    const env::FluidField* current, MessageSink* messages)
       : lines_(std::move(lines)), points_(std::move(points)), current_(current), messages_(messages) {
     fluid_ = {environment.water_density, environment.gravity};
-    for (const Line& l : lines_) length_scale_ = std::max(length_scale_, l.line->unstretched_length());
+    for (const Line& l : lines_) {
+      length_scale_ = std::max(length_scale_, l.line->unstretched_length());
+      stiffness_scale_ = std::max(stiffness_scale_, l.line->largest_axial_stiffness() / l.line->unstretched_length());
+    }
   }
 
   int size() const override { return 3 * static_cast<int>(points_.size()); }
   std::string object_name(int k) const override { return points_[k / 3].name; }
   double length_scale() const override { return length_scale_; }
+  double stiffness_scale() const override { return stiffness_scale_; }
   std::vector<Line>& lines() { return lines_; }
 
   statics::PointSystemEvaluation evaluate(const Eigen::VectorXd& x) override {
@@ -137,6 +141,7 @@ class FreePointStatics final : public statics::PointSystem {
   MessageSink* messages_;
   object::PointFluid fluid_;
   double length_scale_{1.0};
+  double stiffness_scale_{0.0};
 };
 
 }  // namespace

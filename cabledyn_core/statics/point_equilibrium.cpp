@@ -18,8 +18,19 @@ int largest_entry(const Eigen::VectorXd& r) {
   return k;
 }
 
-Eigen::VectorXd newton_step(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& residual) {
-  return jacobian.fullPivLu().solve(-residual);
+// The Newton step, or where even the difference Jacobian is singular a step along the net
+// force scaled by the lines' axial stiffness (a dead-band step): a point hanging at the end of
+// a line whose chord is within w L^2 / 2EA of its unstretched length, or on a slack line, sits
+// where its force does not change with its position, and the line tightens just beyond.
+struct Step {
+  Eigen::VectorXd x;
+  bool dead_band{false};
+};
+
+Step newton_step(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& residual, double stiffness) {
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu = jacobian.fullPivLu();
+  if (lu.rank() < jacobian.rows() && stiffness > 0.0) return {residual / stiffness, true};
+  return {lu.solve(-residual), false};
 }
 
 struct Iterate {
@@ -27,9 +38,15 @@ struct Iterate {
   PointSystemEvaluation eval;
 };
 
-// The evaluation with the Jacobian the solver uses: analytic, or central differences.
+// The evaluation with the Jacobian the solver uses: analytic, or central differences. A
+// singular analytic Jacobian also takes differences: a line whose chord is exactly its
+// unstretched length has a slack element whose condensed stiffness vanishes along the chord,
+// although the line tightens at once on one side (a point hanging straight down at the end of
+// its line), and the one-sided stiffness only shows in a difference.
 PointSystemEvaluation evaluate_with_jacobian(PointSystem& system, const Eigen::VectorXd& x, bool& used_difference) {
   PointSystemEvaluation eval = system.evaluate(x);
+  if (eval.analytic && eval.jacobian.size() > 0 && eval.jacobian.fullPivLu().rank() < eval.jacobian.rows())
+    eval.analytic = false;
   if (!eval.analytic) {
     eval.jacobian = difference_jacobian(system, x, 1e-6 * system.length_scale());
     used_difference = true;
@@ -45,25 +62,33 @@ bool trust_region(PointSystem& system, Iterate& it, const PointEquilibriumSettin
     return e.residual.lpNorm<Eigen::Infinity>() <= settings.tolerance * e.force_scale;
   };
   if (converged(it.eval)) return true;
-  Eigen::VectorXd step = newton_step(it.eval.jacobian, it.eval.residual);
-  double radius = step.norm();  // the first trust radius is the first Newton step
+  Step step = newton_step(it.eval.jacobian, it.eval.residual, system.stiffness_scale());
+  double radius = step.x.norm();  // the first trust radius is the first Newton step
+  // Consecutive dead-band steps double: the point crosses a slack band of any width in a few
+  // steps, and the first step past it is taken by the valley rule.
+  double dead_band_growth = 1.0;
   for (; iterations < settings.trust_region_iterations; ++iterations) {
-    if (!step.allFinite()) {
+    // A zero step (a residual in the Jacobian's null space) would be "accepted" by the valley
+    // rule forever without moving.
+    if (!step.x.allFinite() || step.x.norm() == 0.0) {
       reason = "the Jacobian is singular";
       return false;
     }
-    Eigen::VectorXd trial_step = step;
+    Eigen::VectorXd trial_step = step.dead_band ? Eigen::VectorXd(dead_band_growth * step.x) : step.x;
     if (trial_step.norm() > radius) trial_step *= radius / trial_step.norm();
     const Eigen::VectorXd x_trial = it.x + trial_step;
     bool accepted = false;
     PointSystemEvaluation trial;
-    Eigen::VectorXd next_step;
+    Step next_step;
     try {
       trial = evaluate_with_jacobian(system, x_trial, used_difference);
-      next_step = newton_step(trial.jacobian, trial.residual);
-      const bool lower = trial.residual.norm() < it.eval.residual.norm();
-      const bool valley = next_step.allFinite() && next_step.norm() <= 0.5 * trial_step.norm();
-      accepted = trial.residual.allFinite() && (lower || valley);
+      next_step = newton_step(trial.jacobian, trial.residual, system.stiffness_scale());
+      const double current = it.eval.residual.norm(), reached = trial.residual.norm();
+      const bool lower = reached < current;
+      // Through a dead band the force stays as it was: moving along it is progress.
+      const bool level = step.dead_band && reached <= current;
+      const bool valley = next_step.x.allFinite() && next_step.x.norm() <= 0.5 * trial_step.norm();
+      accepted = trial.residual.allFinite() && (lower || level || valley);
     } catch (const Error& error) {
       reason = error.what();
     }
@@ -75,9 +100,11 @@ bool trust_region(PointSystem& system, Iterate& it, const PointEquilibriumSettin
         ++iterations;
         return true;
       }
+      dead_band_growth = step.dead_band && next_step.dead_band ? 2.0 * dead_band_growth : 1.0;
       radius = std::max(radius, kGrowth * trial_step.norm());
       step = next_step;
     } else {
+      if (step.dead_band) dead_band_growth = 1.0;
       radius = 0.5 * trial_step.norm();
       if (radius <= 1e-14 * (1.0 + it.x.lpNorm<Eigen::Infinity>())) {
         reason = "the trust radius collapsed (" + (reason.empty() ? std::string("no step lowers the residual") : reason) + ")";

@@ -44,6 +44,9 @@ class PointSystem {
   virtual std::string object_name(int k) const = 0;
   /// A length scale for the difference steps (m).
   virtual double length_scale() const = 0;
+  /// The attached lines' axial stiffness (N/m): where the Jacobian is singular the solver steps
+  /// along the residual by residual / stiffness_scale(). Zero disables that step.
+  virtual double stiffness_scale() const { return 0.0; }
 };
 
 struct PointEquilibriumSettings {

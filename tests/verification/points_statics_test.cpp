@@ -149,6 +149,38 @@ TEST(PointsStatics, BuoyOnATautLineConvergesFromAPoorStart) {
   EXPECT_NEAR(std::atan2(chord.x(), chord.z()), std::atan2(drag, lift), 2e-3);
 }
 
+// A clump hung straight down on a line whose chord starts exactly at its unstretched length: the
+// bottom element is slack there, the force does not change over a dead band w L^2 / 2EA wide
+// and both the analytic and the difference Jacobian are singular (this once hung the trust
+// region). The balance is exact for the lumped line: each element's tension is the load below
+// its midpoint, so the chord is L + (W L + w L^2 / 2) / EA, the continuous closed form.
+ModelSpec hanging_spec(double start_below_length) {
+  ModelSpec spec;
+  spec.environment.water_density = kRho;
+  spec.environment.gravity = kG;
+  spec.points.push_back({1, PointKind::kFixed, {0.0, 0.0, -10.0}, 0});
+  PointSpec clump{2, PointKind::kFree, {0.0, 0.0, -10.0 - 50.0 - start_below_length}, 0};
+  clump.params = {1000.0, 0.0, 1.0, 1.0};
+  spec.points.push_back(clump);
+  spec.lines.push_back({1, 1, 2, {{test::line_type(0.05, 10.0, 1e8), 50.0, 20}}, false, false, 0});
+  return spec;
+}
+
+TEST(PointsStatics, ClumpHungAtExactlyTheUnstretchedLengthFindsTheClosedFormStretch) {
+  const double w = (10.0 - kRho * 0.25 * M_PI * 0.05 * 0.05) * kG, weight = 1000.0 * kG;
+  const double exact_z = -10.0 - 50.0 - (weight * 50.0 + 0.5 * w * 50.0 * 50.0) / 1e8;
+  for (const double start : {0.0, -0.5, 0.2}) {  // at the length, slack, overstretched
+    Model model(hanging_spec(start));
+    model.solve_statics();
+    const Eigen::Vector3d p = model.points()[1].motion.position;
+    std::printf("hanging clump from %+.1f m: z = %.9f (closed form %.9f), %d iterations (%s)\n", start, p.z(),
+                exact_z, model.point_statics_report().iterations, model.point_statics_report().solver.c_str());
+    EXPECT_EQ(model.point_statics_report().solver, "trust-region Newton");
+    EXPECT_NEAR(p.z(), exact_z, 1e-9);
+    EXPECT_NEAR(p.head<2>().norm(), 0.0, 1e-9);
+  }
+}
+
 TEST(PointsStatics, UnconvergedBalanceNamesThePoint) {
   ModelSpec spec = buoy_spec({60.0, 30.0, -90.0});
   spec.point_statics.trust_region_iterations = 1;

@@ -65,6 +65,11 @@ void cabledyn::capi::refuse_host_owned_features(const cabledyn::deck::Deck& deck
     if (!face_moves_coupled_bodies)
       throw InputError("deck line " + std::to_string(body.line), "BODIES",
                        "is not supported through the C ABI in this build (bodies need a 6-DOF host motion)");
+    if (body.kind == cabledyn::deck::BodyKind::kFixed)
+      throw InputError("deck line " + std::to_string(body.line),
+                       "BODIES " + std::to_string(body.id) + " type \"" + body.type_as_written + "\"",
+                       "is not supported through the MoorDyn face (its Body.h handles count the Coupled "
+                       "bodies only; give the body's points as Fixed points)");
     if (body.kind != cabledyn::deck::BodyKind::kCoupled)
       throw InputError("deck line " + std::to_string(body.line),
                        "BODIES " + std::to_string(body.id) + " type \"" + body.type_as_written + "\"",

@@ -292,6 +292,9 @@ enum class BodyKind {
   kPoint3,   ///< 3-DOF buoy or clump
   kRigid6,   ///< free 6-DOF rigid body (`Rigid6`, MoorDyn `Free`)
   kCoupled,  ///< Rigid6 whose pose follows the host or motionFile (`Coupled`, `Vessel`)
+  /// Held at its deck pose whatever the host does (MoorDyn's `Fixed`, `Anchor`, `Fix`): a
+  /// frame for Body<N> points, never in a host's coupled vector.
+  kFixed,
   /// MoorDyn v2 `CoupledPinned`: the host drives the position, the rotation is free. Parsed;
   /// the model builder refuses it by name.
   kCoupledPinned,

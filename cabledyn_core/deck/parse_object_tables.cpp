@@ -21,9 +21,11 @@ void read_moordyn_body(RowReader& row, Body& body) {
     body.kind = BodyKind::kCoupled;
   } else if (iequals(type, "CoupledPinned")) {
     body.kind = BodyKind::kCoupledPinned;
+  } else if (iequals(type, "Fixed") || iequals(type, "Anchor") || iequals(type, "Fix")) {
+    body.kind = BodyKind::kFixed;
   } else {
-    row.fail("BODIES attachment \"" + type + "\" is not supported in a MoorDyn v2 row (Free, Coupled, Vessel, "
-             "CoupledPinned)");
+    row.fail("BODIES attachment \"" + type + "\" is not supported in a MoorDyn v2 row (Free, Fixed, Coupled, "
+             "Vessel, CoupledPinned)");
   }
   body.position = {row.real(3), row.real(4), row.real(5)};
   body.attitude_deg = {row.real(6), row.real(7), row.real(8)};
@@ -75,8 +77,10 @@ void read_cabledyn_body(RowReader& row, Body& body) {
     body.kind = BodyKind::kCoupled;
   } else if (iequals(type, "CoupledPinned")) {
     body.kind = BodyKind::kCoupledPinned;
+  } else if (iequals(type, "Fixed") || iequals(type, "Anchor") || iequals(type, "Fix")) {
+    body.kind = BodyKind::kFixed;
   } else {
-    row.fail("BODIES type \"" + type + "\" is not supported (Point3, Rigid6, Coupled, Vessel, CoupledPinned)");
+    row.fail("BODIES type \"" + type + "\" is not supported (Point3, Rigid6, Coupled, Vessel, CoupledPinned, Fixed)");
   }
   body.position = {row.real(3), row.real(4), row.real(5)};
   body.attitude_deg = {row.real(6), row.real(7), row.real(8)};

@@ -196,6 +196,7 @@ void validate_for_use(Validation& v) {
     need(o.currents.value == 1, o.currents.line, "OPTION Currents requires");
     need(!deck.rods.empty(), deck.rods.empty() ? 0 : deck.rods.front().line, "RODS require");
     for (const Body& body : deck.bodies) {
+      if (body.kind == BodyKind::kFixed) continue;  // a held frame: a statics is well posed
       need(true, body.line, body.kind == BodyKind::kPoint3   ? "Point3 BODY requires"
                             : body.kind == BodyKind::kRigid6 ? "Rigid6 BODY requires"
                                                              : "BODY requires");

@@ -52,9 +52,11 @@ void validate_bodies(Validation& v) {
         break;
       case BodyKind::kCoupled:
       case BodyKind::kCoupledPinned:
+      case BodyKind::kFixed:
         if (!(body.mass >= 0.0 && body.inertia[0] >= 0.0 && body.inertia[1] >= 0.0 && body.inertia[2] >= 0.0) ||
             !non_negative)
-          v.error(body.line, "Coupled " + label + " requires Mass, Ixx, Iyy, Izz, Vol, CdA, Ca >= 0");
+          v.error(body.line, std::string(body.kind == BodyKind::kFixed ? "Fixed " : "Coupled ") + label +
+                                 " requires Mass, Ixx, Iyy, Izz, Vol, CdA, Ca >= 0");
         break;
     }
   }

@@ -43,10 +43,10 @@ const deck::LineType& line_type(const deck::Deck& deck, const std::string& name,
 }
 
 // Coupled/Vessel BODIES: standalone, the pose is held at the deck's (the host drives it through
-// the C ABI); Body<N> points ride on it.
+// the C ABI); Fixed bodies are held there always. Body<N> points ride on them.
 void add_bodies(const deck::Deck& deck, ModelSpec& spec) {
   for (const deck::Body& body : deck.bodies) {
-    if (body.kind != deck::BodyKind::kCoupled) continue;
+    if (body.kind != deck::BodyKind::kCoupled && body.kind != deck::BodyKind::kFixed) continue;
     const math::Rigid6Angles angles =
         math::rigid6_angles_from_degrees(body.attitude_deg[0], body.attitude_deg[1], body.attitude_deg[2]);
     BodySpec out;
@@ -229,7 +229,8 @@ std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck) {
     const bool free = point.kind == deck::PointKind::kFree || point.kind == deck::PointKind::kConnect;
     has_free_points = has_free_points || free;
     const deck::Body* body = point.kind == deck::PointKind::kBody ? deck::find_body(deck, point.object_id) : nullptr;
-    const bool prescribed_body = body && body->kind == deck::BodyKind::kCoupled;
+    const bool prescribed_body =
+        body && (body->kind == deck::BodyKind::kCoupled || body->kind == deck::BodyKind::kFixed);
     if (point.kind != deck::PointKind::kFixed && point.kind != deck::PointKind::kCoupled && !free && !prescribed_body)
       out.push_back(unsupported(point.line, "POINTS type \"" + point.type_as_written + "\"", kLaterPoints));
   }

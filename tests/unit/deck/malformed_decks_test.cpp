@@ -371,8 +371,8 @@ std::vector<Case> cases() {
                "optional Ixx Iyy Izz, or the 14 cols of a MoorDyn v2 row (ID Attachment X0 Y0 Z0 r0 p0 y0 Mass CG I "
                "Volume CdA Ca) (found 16) [row: 1 Rigid6 0 0 0 0 0 0 1e4 10 0 0 0 1 1 1e4]"});
   c.push_back({"BodyAttachment", with_section("BODIES", "1 Pinned 0 0 -5 0 0 0 0 0 0 0 0 0"),
-               "deck line 21: BODIES attachment \"Pinned\" is not supported in a MoorDyn v2 row (Free, Coupled, "
-               "Vessel, CoupledPinned) [row: 1 Pinned 0 0 -5 0 0 0 0 0 0 0 0 0]"});
+               "deck line 21: BODIES attachment \"Pinned\" is not supported in a MoorDyn v2 row (Free, Fixed, "
+               "Coupled, Vessel, CoupledPinned) [row: 1 Pinned 0 0 -5 0 0 0 0 0 0 0 0 0]"});
   c.push_back({"BodyCoupledPinnedNegativeVolume", with_section("BODIES", "1 CoupledPinned 0 0 -5 0 0 0 0 0 0 -1 0 0"),
                "deck line 21: Coupled BODY 1 requires Mass, Ixx, Iyy, Izz, Vol, CdA, Ca >= 0"});
   c.push_back({"Rigid6WithoutInertia", with_section("BODIES", "1 Rigid6 0 0 0 0 0 0 1e4 10 0 0 0 1 1"),

@@ -93,6 +93,47 @@ TEST(BodiesDeck, CoupledBodyCarriesItsPointAndTakesItsLoad) {
   EXPECT_LT((model.points()[model.point_index(1)].motion.position - expected).norm(), 1e-12);
 }
 
+// A Fixed BODY (MoorDyn's Fixed/Anchor) holds its Body<N> point at r + R p in a statics and a
+// march: the same balance as a Fixed point placed there by hand. Both row forms are read.
+TEST(BodiesDeck, FixedBodyHoldsItsPointWhereAFixedPointWouldBe) {
+  const Eigen::Matrix3d R = math::rigid6_rotation(math::rigid6_angles_from_degrees(5.0, -10.0, 30.0));
+  const Eigen::Vector3d r{1.0, -2.0, -5.0};
+  const Eigen::Vector3d mapped = r + R * Eigen::Vector3d(10.0, 0.0, -3.0);
+  std::ostringstream at;
+  at.precision(17);
+  at << mapped.x() << " " << mapped.y() << " " << mapped.z();
+  const std::string tail = std::string(kTail) + "--------------------- OPTIONS ---------------------\n50.0 WtrDpth\n";
+  const std::string by_hand = std::string(kHead) +
+                              "--------------------- POINTS ---------------------\n"
+                              "ID Type X Y Z\n(-) (-) (m) (m) (m)\n"
+                              "1 Fixed " + at.str() + "\n"
+                              "2 Fixed 110.0 40.0 -50.0\n" + tail;
+  Model reference(deck_to_spec(deck::read_deck(write_files("fixed_by_hand", by_hand))));
+  reference.solve_statics();
+  const Eigen::Vector3d reference_force = reference.points()[reference.point_index(1)].force;
+  const std::string rows[2] = {
+      "ID Type X Y Z Roll Pitch Yaw Mass Vol C33 C44 C55 CdA Ca\n"
+      "(-) (-) (m) (m) (m) (deg) (deg) (deg) (kg) (m3) (N/m) (Nm/rad) (Nm/rad) (m2) (-)\n"
+      "1 Fixed 1.0 -2.0 -5.0 5.0 -10.0 30.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0\n",
+      "ID Attachment X0 Y0 Z0 r0 p0 y0 Mass CG* I* Volume CdA* Ca*\n"
+      "(#) (-) (m) (m) (m) (deg) (deg) (deg) (kg) (m) (kg-m^2) (m^3) (m^2) (-)\n"
+      "1 Anchor 1.0 -2.0 -5.0 5.0 -10.0 30.0 0.0 0.0 0.0 0.0 0.0 0.0\n"};
+  for (const std::string& row : rows) {
+    const std::string deck = std::string(kHead) + "--------------------- BODIES ---------------------\n" + row +
+                             "--------------------- POINTS ---------------------\n"
+                             "ID Type X Y Z\n(-) (-) (m) (m) (m)\n"
+                             "1 Body1 10.0 0.0 -3.0\n"
+                             "2 Fixed 110.0 40.0 -50.0\n" + tail;
+    Model model(deck_to_spec(deck::read_deck(write_files("fixed_body", deck))));
+    model.solve_statics();
+    const PointResult& point = model.points()[model.point_index(1)];
+    EXPECT_LT((point.motion.position - mapped).norm(), 1e-12);
+    EXPECT_LT((point.force - reference_force).norm(), 1e-9 * reference_force.norm());
+    ASSERT_EQ(model.bodies().size(), 1u);
+    EXPECT_LT((model.bodies()[0].moment - (mapped - r).cross(point.force)).norm(), 1e-9 * point.force.norm());
+  }
+}
+
 std::string vessel_record(double t_end) {
   // Surge s(t) = 0.5 (1 - cos(0.4 t)) m and yaw psi(t) = 0.02 sin(0.4 t) rad, exact rates.
   std::ostringstream out;

@@ -413,7 +413,7 @@ TEST(MoorDynFaceBodies, BodyMassIsTheLinesEndNodeMassAboutTheReference) {
 
 TEST(MoorDynFaceBodies, FreeAndPinnedBodiesAreRefusedByName) {
   const std::string folder = cabledyn::test::scratch_dir("bodies").string();
-  for (const char* type : {"CoupledPinned", "Free"}) {
+  for (const char* type : {"CoupledPinned", "Free", "Fixed"}) {
     std::string text = read_text(kBodyDeck);
     const std::size_t at = text.find("1    Coupled      0    0  -70");
     ASSERT_NE(at, std::string::npos);

@@ -1,5 +1,6 @@
 // The monolithic junction scheme for the free points (spec "Rigid-body time integration",
-// bodyScheme monolithic): a multilevel Newton on the end-of-step accelerations of the points.
+// bodyScheme monolithic; the staggered scheme is model/line_system_staggered.cpp): a multilevel
+// Newton on the end-of-step accelerations of the points.
 // For a trial acceleration every attached line is stepped from its committed state with the
 // end motion prescribed (the point's Newmark kinematics), and returns its reaction at the
 // alpha level f_e = -R_E and its condensed dynamic end stiffness K_e = S_EE - S_EF S_FF^-1 S_FE;
@@ -239,6 +240,7 @@ bool Model::system_interval(const SystemState& start, double t, double dt, int d
 }
 
 void Model::advance_line_system(double t, double dt) {
+  if (spec_.point_scheme.scheme == PointScheme::kStaggered) return advance_staggered_points(t, dt);
   SystemState start;
   for (const FreePoint& p : free_points_) start.points.push_back(p.committed);
   for (const int l : system_lines_) start.lines.push_back(lines_[l]->committed);
@@ -256,11 +258,15 @@ void Model::advance_line_system(double t, double dt) {
                                " s did not converge, even halved down to dt/64 (residual " +
                                format_value(worst_ratio) + " of the point's force scale)");
   }
-  for (int k = 0; k < static_cast<int>(free_points_.size()); ++k) {
+  commit_line_system(result, t, dt);
+}
+
+void Model::commit_line_system(const SystemState& result, double t, double dt) {
+  // Checked before anything commits: a non-finite point stops the run with nothing changed.
+  for (int k = 0; k < static_cast<int>(free_points_.size()); ++k)
     if (!result.points[k].position.allFinite() || !result.points[k].velocity.allFinite())
       throw ConvergenceError(free_points_[k].name, "motion", "became non-finite", format_value(t + dt));
-    free_points_[k].committed = result.points[k];
-  }
+  for (int k = 0; k < static_cast<int>(free_points_.size()); ++k) free_points_[k].committed = result.points[k];
   for (std::size_t j = 0; j < system_lines_.size(); ++j) {
     LineRuntime& runtime = *lines_[system_lines_[j]];
     dynamics::assign_state(result.lines[j], runtime.committed);

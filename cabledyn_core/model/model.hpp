@@ -333,6 +333,15 @@ class Model {
                       int& worst_point);
   bool system_interval(const SystemState& start, double t, double dt, int depth, SystemState& result,
                        double& worst_ratio, int& worst_point);
+  // Commits a completed line-system step (either scheme): the points, then the system lines.
+  void commit_line_system(const SystemState& result, double t, double dt);
+  // model/line_system_staggered.cpp: the staggered scheme (bodyScheme staggered; motionFile,
+  // FAILURE and the coupled routes), implicit-Euler points around the line step.
+  void advance_staggered_points(double t, double dt);
+  bool staggered_attempt(const SystemState& start, double t, double dt, SystemState& result,
+                         int& failed_line, dynamics::StepOutcome& failed_outcome);
+  bool staggered_interval(const SystemState& start, double t, double dt, int depth, SystemState& result,
+                          int& failed_line, dynamics::StepOutcome& failed_outcome);
   // model/line_failure.cpp
   struct FailureRuntime;
   struct InitialTopology;

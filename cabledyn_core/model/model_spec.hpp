@@ -127,6 +127,19 @@ struct ControlSample {
   int file_line{0};          ///< 0 when not from a file
 };
 
+/// How the free points (Free/Connect, FAILURE reserve points) are advanced (docs/points.md).
+enum class PointScheme {
+  kMonolithic,  ///< the junction Newton on the points' accelerations (bodyScheme monolithic)
+  kStaggered,   ///< implicit-Euler points around the line step (bodyScheme staggered)
+};
+
+/// The free points' scheme and why: deck_to_spec (or a coupled route) chooses it, and the model
+/// prints the note, when not empty, through its message sink if it has free points.
+struct PointSchemeChoice {
+  PointScheme scheme{PointScheme::kMonolithic};
+  std::string note;
+};
+
 struct ClockSpec {
   std::optional<double> dt;     ///< dtM, s
   std::optional<double> t_max;  ///< TMax, s
@@ -152,6 +165,8 @@ struct ModelSpec {
   /// bodyIC deck: the free points start at their deck position, at rest, instead of at their
   /// static force balance (the lines are still solved with the points held there).
   bool points_at_deck_position{false};
+  /// The free points' time integration (standalone default: monolithic).
+  PointSchemeChoice point_scheme;
   /// motionFile rows (every Coupled/Vessel point at every grid time), sorted or not.
   std::vector<MotionSample> motion;
   /// The standalone vessel (vesselMotion or vesselRAO), or null: when set it carries every

@@ -1,5 +1,5 @@
 // Unit: FAILURE rows through deck_to_spec and the model (docs/line_failure.md): the spec rows,
-// the reserve point ids and channels, the refusals by name (bodyScheme staggered, a vessel, the
+// the reserve point ids and channels, the staggered scheme they run on, the refusals by name (a vessel, the
 // original's Rigid6 line-break decks by their BODIES refusal) and the model's own errors.
 #include <gtest/gtest.h>
 
@@ -94,31 +94,34 @@ TEST(LineFailureDeck, RowsReachTheSpecAndTheReservePointsGetTheirIds) {
   EXPECT_NE(text.find("(FailTime reached)"), std::string::npos) << text;
 }
 
-TEST(LineFailureDeck, StaggeredSchemeIsRefusedByName) {
+// The spec runs FAILURE decks on the staggered scheme whatever bodyScheme says; an explicit
+// bodyScheme monolithic is overridden with a one-line note through the model's sink.
+TEST(LineFailureDeck, FailureDecksRunOnTheStaggeredScheme) {
   const std::string row = "1       P4     1        1.0       0\n";
-  try {
-    deck_to_spec(deck::parse_deck(deck_text(row, "staggered bodyScheme\n"), "failure.dat"));
-    FAIL() << "bodyScheme staggered with Free points and FAILURE rows ran";
-  } catch (const deck::DeckError& error) {
-    EXPECT_NE(std::string(error.what()).find("bodyScheme staggered"), std::string::npos) << error.what();
+  for (const char* option : {"", "staggered bodyScheme\n", "monolithic bodyScheme\n"}) {
+    const ModelSpec spec = deck_to_spec(deck::parse_deck(deck_text(row, option), "failure.dat"));
+    EXPECT_EQ(spec.point_scheme.scheme, PointScheme::kStaggered) << option;
+    EXPECT_EQ(spec.point_scheme.note.empty(), std::string(option).rfind("monolithic", 0) != 0) << option;
   }
-  // Without deck Free points the reserve points alone make it a free-point deck.
+  const ModelSpec overridden = deck_to_spec(deck::parse_deck(deck_text(row, "monolithic bodyScheme\n"), "failure.dat"));
+  MessageSink messages;
+  Model noted(overridden, &messages);
+  bool found = false;
+  for (const Message& message : messages.messages())
+    found = found || message.text.find("bodyScheme monolithic is overridden: a deck with a FAILURE section runs its "
+                                       "free points on the staggered scheme") != std::string::npos;
+  EXPECT_TRUE(found) << messages.last_text();
+  // Without deck Free points the reserve points alone make it a free-point deck; it runs.
   std::string held = deck_text(row, "staggered bodyScheme\n");
   const std::string free_row = "4     Free      0.0      0.0       -42.0     5000    20     30     1";
   held.replace(held.find(free_row), free_row.size(),
                "4     Fixed     0.0      0.0       -42.0     0       0      0      0");
-  try {
-    deck_to_spec(deck::parse_deck(held, "failure.dat"));
-    FAIL() << "bodyScheme staggered with FAILURE rows ran";
-  } catch (const deck::DeckError& error) {
-    EXPECT_NE(std::string(error.what()).find("bodyScheme staggered with FAILURE rows (the reserve points run on the "
-                                             "monolithic scheme) is not supported yet"),
-              std::string::npos)
-        << error.what();
-  }
-  // The same deck on the default scheme runs.
-  held.replace(held.find("staggered bodyScheme\n"), 21, "");
-  EXPECT_NO_THROW(deck_to_spec(deck::parse_deck(held, "failure.dat")));
+  Model model(deck_to_spec(deck::parse_deck(held, "failure.dat")));
+  model.solve_statics();
+  model.start_dynamics();
+  for (int k = 0; k < 15; ++k) model.advance(0.1);
+  ASSERT_EQ(model.failure_events().size(), 1u);
+  EXPECT_TRUE(model.points()[4].motion.position.allFinite());
 }
 
 TEST(LineFailureDeck, OriginalRigid6LineBreakDecksAreRefusedByTheirBodies) {

@@ -90,8 +90,6 @@ int init_deck(Handle& handle, const char* deck_path, int deck_path_len) {
   const cabledyn::deck::Deck deck = cabledyn::deck::read_deck(path, settings);
   cabledyn::capi::refuse_host_owned_features(deck, true);
   cabledyn::model::ModelSpec spec = cabledyn::model::deck_to_spec(deck);
-  // The coupled routes run the free points on the staggered scheme (docs/points.md).
-  spec.point_scheme = cabledyn::model::point_scheme_for(deck, true);
   // A deck with finite-EI lines takes the aggregate route (docs/capi.md).
   const bool aggregate = !spec.hermite_lines.empty();
   double dt_m = 0.0;

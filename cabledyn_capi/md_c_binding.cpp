@@ -82,8 +82,6 @@ ChannelHeader Binding::init(const InitArguments& args) {
   refuse_host_owned_features(deck);
   apply_host_environment(deck, args);
   model::ModelSpec spec = model::deck_to_spec(deck);
-  // The coupled routes run the free points on the staggered scheme (docs/points.md).
-  spec.point_scheme = model::point_scheme_for(deck, true);
   // A correction restores the state and steps again: every bending-cable step from its
   // committed state alone (no factor kept from the step before), so that is bit-identical.
   spec.hermite.reuse_factor_across_steps = false;

@@ -73,8 +73,6 @@ std::unique_ptr<System> create_system(const std::string& path) {
   const deck::Deck deck = deck::read_deck(path, settings);
   capi::refuse_host_owned_features(deck, false, true);
   system->spec = model::deck_to_spec(deck);
-  // The coupled routes run the free points on the staggered scheme (docs/points.md).
-  system->spec.point_scheme = model::point_scheme_for(deck, true);
   collect_coupled_bodies(*system, deck);
   // Save/Load and Deserialize restore a state: every bending-cable step from its committed
   // state alone (no factor kept from the step before), so a restored run is bit-identical.

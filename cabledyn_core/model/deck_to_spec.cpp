@@ -294,26 +294,6 @@ std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck) {
   return out;
 }
 
-PointSchemeChoice point_scheme_for(const deck::Deck& deck, bool coupled_route) {
-  // spec "Rigid-body time integration": decks with a motionFile or a FAILURE section, and the
-  // coupled routes, run the staggered scheme; bodyScheme chooses on the other standalone decks.
-  const deck::Setting<deck::BodyScheme>& asked = deck.options.body_scheme;
-  std::string reason;
-  if (coupled_route) reason = "a coupled route (C ABI, MoorDyn or MD_C face)";
-  else if (!deck.failures.empty()) reason = "a deck with a FAILURE section";
-  else if (deck.options.motion_file.value) reason = "a deck with a motionFile";
-  PointSchemeChoice choice;
-  if (reason.empty()) {
-    if (asked.value == deck::BodyScheme::kStaggered) choice.scheme = PointScheme::kStaggered;
-    return choice;
-  }
-  choice.scheme = PointScheme::kStaggered;
-  if (asked.given() && asked.value == deck::BodyScheme::kMonolithic)
-    choice.note = "deck line " + std::to_string(asked.line) + ": bodyScheme monolithic is overridden: " + reason +
-                  " runs its free points on the staggered scheme (docs/points.md)";
-  return choice;
-}
-
 ModelSpec deck_to_spec(const deck::Deck& deck, std::vector<MotionSample> motion) {
   const std::vector<deck::Diagnostic> refused = unsupported_features(deck);
   if (!refused.empty()) throw deck::DeckError(deck.file_name, refused.front());
@@ -363,7 +343,11 @@ ModelSpec deck_to_spec(const deck::Deck& deck, std::vector<MotionSample> motion)
     spec.points.push_back(out);
   }
   spec.points_at_deck_position = o.body_ic.value == deck::BodyInitialCondition::kDeck;
-  spec.point_scheme = point_scheme_for(deck, false);
+  // bodyScheme chooses the free points' scheme on every deck (docs/points.md "Which scheme
+  // runs": the spec's rule putting motionFile, FAILURE and coupled decks on the staggered scheme
+  // is not applied yet, for the accuracy measured there).
+  spec.point_scheme = o.body_scheme.value == deck::BodyScheme::kStaggered ? PointScheme::kStaggered
+                                                                          : PointScheme::kMonolithic;
 
   for (const deck::Line& row : deck.lines) {
     if (all_sections_bending(deck, row)) {

@@ -17,13 +17,6 @@ namespace cabledyn::model {
 /// that is parsed but not solved yet, and InputError for an inconsistent deck.
 ModelSpec deck_to_spec(const deck::Deck& deck, std::vector<MotionSample> motion = {});
 
-/// The free points' scheme of a deck (docs/points.md "Which scheme runs"): staggered on a
-/// coupled route (coupled_route true), on a deck with a FAILURE section or a motionFile, and with
-/// bodyScheme staggered; monolithic otherwise. The note names the deck line of an explicit
-/// bodyScheme monolithic that this overrides. deck_to_spec fills ModelSpec::point_scheme with
-/// the standalone choice; the coupled routes replace it.
-PointSchemeChoice point_scheme_for(const deck::Deck& deck, bool coupled_route);
-
 /// The features of the deck this build cannot run, one message each (empty if it can run);
 /// the same texts deck_to_spec throws, for `cabledyn check` to list as notes.
 std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck);

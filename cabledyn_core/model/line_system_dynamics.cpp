@@ -240,7 +240,7 @@ bool Model::system_interval(const SystemState& start, double t, double dt, int d
 }
 
 void Model::advance_line_system(double t, double dt) {
-  if (spec_.point_scheme.scheme == PointScheme::kStaggered) return advance_staggered_points(t, dt);
+  if (spec_.point_scheme == PointScheme::kStaggered) return advance_staggered_points(t, dt);
   SystemState start;
   for (const FreePoint& p : free_points_) start.points.push_back(p.committed);
   for (const int l : system_lines_) start.lines.push_back(lines_[l]->committed);

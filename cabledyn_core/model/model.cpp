@@ -109,10 +109,6 @@ Model::Model(ModelSpec spec, MessageSink* messages)
       throw InputError(free.name, "attachments", "a Free/Connect point must have at least one line attached");
   // FAILURE rows and their reserve points (model/line_failure.cpp); the rule above is the deck's.
   build_failures();
-  // The free points' scheme comes with the spec; its note (an explicit bodyScheme overridden)
-  // matters only where there are free points to advance.
-  if (messages_ && !spec_.point_scheme.note.empty() && (!free_points_.empty() || !failures_.empty()))
-    messages_->info(spec_.point_scheme.note);
   host_point_fluid_.samples.assign(point_results_.size(), env::FluidSample{});  // off until a host sets it
 
   build_hermite_lines();

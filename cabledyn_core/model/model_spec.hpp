@@ -133,13 +133,6 @@ enum class PointScheme {
   kStaggered,   ///< implicit-Euler points around the line step (bodyScheme staggered)
 };
 
-/// The free points' scheme and why: deck_to_spec (or a coupled route) chooses it, and the model
-/// prints the note, when not empty, through its message sink if it has free points.
-struct PointSchemeChoice {
-  PointScheme scheme{PointScheme::kMonolithic};
-  std::string note;
-};
-
 struct ClockSpec {
   std::optional<double> dt;     ///< dtM, s
   std::optional<double> t_max;  ///< TMax, s
@@ -165,8 +158,8 @@ struct ModelSpec {
   /// bodyIC deck: the free points start at their deck position, at rest, instead of at their
   /// static force balance (the lines are still solved with the points held there).
   bool points_at_deck_position{false};
-  /// The free points' time integration (standalone default: monolithic).
-  PointSchemeChoice point_scheme;
+  /// The free points' time integration (bodyScheme; default monolithic, docs/points.md).
+  PointScheme point_scheme{PointScheme::kMonolithic};
   /// motionFile rows (every Coupled/Vessel point at every grid time), sorted or not.
   std::vector<MotionSample> motion;
   /// The standalone vessel (vesselMotion or vesselRAO), or null: when set it carries every

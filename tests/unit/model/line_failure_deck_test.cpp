@@ -1,5 +1,5 @@
 // Unit: FAILURE rows through deck_to_spec and the model (docs/line_failure.md): the spec rows,
-// the reserve point ids and channels, the staggered scheme they run on, the refusals by name (a vessel, the
+// the reserve point ids and channels, bodyScheme staggered, the refusals by name (a vessel, the
 // original's Rigid6 line-break decks by their BODIES refusal) and the model's own errors.
 #include <gtest/gtest.h>
 
@@ -94,23 +94,13 @@ TEST(LineFailureDeck, RowsReachTheSpecAndTheReservePointsGetTheirIds) {
   EXPECT_NE(text.find("(FailTime reached)"), std::string::npos) << text;
 }
 
-// The spec runs FAILURE decks on the staggered scheme whatever bodyScheme says; an explicit
-// bodyScheme monolithic is overridden with a one-line note through the model's sink.
-TEST(LineFailureDeck, FailureDecksRunOnTheStaggeredScheme) {
+// bodyScheme staggered runs FAILURE decks on the staggered scheme (docs/points.md); the default
+// stays monolithic.
+TEST(LineFailureDeck, BodySchemeStaggeredRunsFailureDecks) {
   const std::string row = "1       P4     1        1.0       0\n";
-  for (const char* option : {"", "staggered bodyScheme\n", "monolithic bodyScheme\n"}) {
-    const ModelSpec spec = deck_to_spec(deck::parse_deck(deck_text(row, option), "failure.dat"));
-    EXPECT_EQ(spec.point_scheme.scheme, PointScheme::kStaggered) << option;
-    EXPECT_EQ(spec.point_scheme.note.empty(), std::string(option).rfind("monolithic", 0) != 0) << option;
-  }
-  const ModelSpec overridden = deck_to_spec(deck::parse_deck(deck_text(row, "monolithic bodyScheme\n"), "failure.dat"));
-  MessageSink messages;
-  Model noted(overridden, &messages);
-  bool found = false;
-  for (const Message& message : messages.messages())
-    found = found || message.text.find("bodyScheme monolithic is overridden: a deck with a FAILURE section runs its "
-                                       "free points on the staggered scheme") != std::string::npos;
-  EXPECT_TRUE(found) << messages.last_text();
+  EXPECT_EQ(deck_to_spec(deck::parse_deck(deck_text(row), "failure.dat")).point_scheme, PointScheme::kMonolithic);
+  EXPECT_EQ(deck_to_spec(deck::parse_deck(deck_text(row, "staggered bodyScheme\n"), "failure.dat")).point_scheme,
+            PointScheme::kStaggered);
   // Without deck Free points the reserve points alone make it a free-point deck; it runs.
   std::string held = deck_text(row, "staggered bodyScheme\n");
   const std::string free_row = "4     Free      0.0      0.0       -42.0     5000    20     30     1";

@@ -1,7 +1,6 @@
 // Unit: which scheme advances a deck's free points (docs/points.md "Which scheme runs"):
-// bodyScheme chooses on a standalone deck (monolithic by default), the coupled routes run the
-// staggered scheme and note an explicit bodyScheme monolithic they override by its deck line;
-// the original's Connect-point deck holds its static balance on the staggered scheme.
+// bodyScheme chooses (monolithic by default), and the original's Connect-point deck holds its
+// static balance on the staggered scheme.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -30,26 +29,14 @@ std::string connect_deck(const std::string& option) {
   return deck;
 }
 
-TEST(PointSchemeDeck, BodySchemeChoosesStandaloneAndCoupledRoutesRunStaggered) {
+TEST(PointSchemeDeck, BodySchemeChoosesTheScheme) {
   const std::string plain = connect_deck("");
   if (plain.empty()) GTEST_SKIP() << "shared decks not found";
-  const deck::Deck by_default = deck::parse_deck(plain, "connect.dat");
-  EXPECT_EQ(deck_to_spec(by_default).point_scheme.scheme, PointScheme::kMonolithic);
-  EXPECT_EQ(point_scheme_for(by_default, true).scheme, PointScheme::kStaggered);
-  EXPECT_TRUE(point_scheme_for(by_default, true).note.empty());  // nothing asked, nothing overridden
-
-  const deck::Deck staggered = deck::parse_deck(connect_deck("staggered bodyScheme"), "connect.dat");
-  EXPECT_EQ(deck_to_spec(staggered).point_scheme.scheme, PointScheme::kStaggered);
-  EXPECT_TRUE(deck_to_spec(staggered).point_scheme.note.empty());
-
-  const deck::Deck monolithic = deck::parse_deck(connect_deck("monolithic bodyScheme"), "connect.dat");
-  EXPECT_EQ(deck_to_spec(monolithic).point_scheme.scheme, PointScheme::kMonolithic);
-  EXPECT_TRUE(deck_to_spec(monolithic).point_scheme.note.empty());
-  const PointSchemeChoice coupled = point_scheme_for(monolithic, true);
-  EXPECT_EQ(coupled.scheme, PointScheme::kStaggered);
-  const std::string expected = "deck line " + std::to_string(monolithic.options.body_scheme.line) +
-                               ": bodyScheme monolithic is overridden: a coupled route";
-  EXPECT_EQ(coupled.note.rfind(expected, 0), 0u) << coupled.note;
+  EXPECT_EQ(deck_to_spec(deck::parse_deck(plain, "connect.dat")).point_scheme, PointScheme::kMonolithic);
+  EXPECT_EQ(deck_to_spec(deck::parse_deck(connect_deck("staggered bodyScheme"), "connect.dat")).point_scheme,
+            PointScheme::kStaggered);
+  EXPECT_EQ(deck_to_spec(deck::parse_deck(connect_deck("monolithic bodyScheme"), "connect.dat")).point_scheme,
+            PointScheme::kMonolithic);
 }
 
 TEST(PointSchemeDeck, WeightedConnectPointHoldsItsBalanceOnTheStaggeredScheme) {

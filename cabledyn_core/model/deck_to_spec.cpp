@@ -234,15 +234,6 @@ std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck) {
     if (point.kind != deck::PointKind::kFixed && point.kind != deck::PointKind::kCoupled && !free && !prescribed_body)
       out.push_back(unsupported(point.line, "POINTS type \"" + point.type_as_written + "\"", kLaterPoints));
   }
-  if (has_free_points && deck.options.body_scheme.value == deck::BodyScheme::kStaggered)
-    out.push_back(unsupported(deck.options.body_scheme.line, "bodyScheme staggered with Free/Connect points",
-                              kLaterPoints));
-  // FAILURE rows run on the monolithic junction scheme (their reserve points are free points).
-  if (!deck.failures.empty() && !has_free_points && deck.options.body_scheme.value == deck::BodyScheme::kStaggered)
-    out.push_back(unsupported(deck.options.body_scheme.line,
-                              "bodyScheme staggered with FAILURE rows (the reserve points run on the "
-                              "monolithic scheme)",
-                              kLaterPoints));
   for (const deck::LineType& type : deck.line_types) {
     if (!std::holds_alternative<deck::LinearStiffness>(type.ea))
       out.push_back(unsupported(type.line, "EA \"" + type.ea_as_written + "\" of line type " + type.name,
@@ -353,6 +344,11 @@ ModelSpec deck_to_spec(const deck::Deck& deck, std::vector<MotionSample> motion)
     spec.points.push_back(out);
   }
   spec.points_at_deck_position = o.body_ic.value == deck::BodyInitialCondition::kDeck;
+  // bodyScheme chooses the free points' scheme on every deck (docs/points.md "Which scheme
+  // runs": the spec's rule putting motionFile, FAILURE and coupled decks on the staggered scheme
+  // is not applied yet, for the accuracy measured there).
+  spec.point_scheme = o.body_scheme.value == deck::BodyScheme::kStaggered ? PointScheme::kStaggered
+                                                                          : PointScheme::kMonolithic;
 
   for (const deck::Line& row : deck.lines) {
     if (all_sections_bending(deck, row)) {

@@ -108,9 +108,10 @@ void validate_options(Validation& v) {
   }
   bool rigid_bodies = false;
   for (const Body& body : deck.bodies) rigid_bodies = rigid_bodies || body.kind != BodyKind::kPoint3;
-  if ((o.vessel_motion.value || o.vessel_rao.value) && (!deck.rods.empty() || rigid_bodies || !deck.turbines.empty()))
+  // The vessel carries the Coupled/Vessel points; TURBINES carry their own Turbine<J> points.
+  if ((o.vessel_motion.value || o.vessel_rao.value) && (!deck.rods.empty() || rigid_bodies))
     v.error(o.vessel_motion.value ? o.vessel_motion.line : o.vessel_rao.line,
-            "OPTIONS vesselMotion and vesselRAO are not supported on decks with RODS, Rigid6 BODIES or TURBINES");
+            "OPTIONS vesselMotion and vesselRAO are not supported on decks with RODS or Rigid6 BODIES");
   if (o.waves.value.model == WaveSpec::Model::kStream && o.water_depth.value &&
       o.waves.value.height > 0.8 * *o.water_depth.value)
     v.error(o.waves.line, "OPTION waves stream height " + num(o.waves.value.height) + " m exceeds 0.8 WtrDpth (" +
@@ -242,6 +243,14 @@ void validate_for_use(Validation& v) {
   if (o.water_kin.value.kind == WaterKinSpec::Kind::kMoorDynC1)
     v.error(o.water_kin.line, "OPTION WaterKin 1 (MoorDyn-C WaveKin 1) needs a host that sets the wave kinematics "
                               "node by node through its API; a standalone run has no source for them");
+  // A TURBINES deck's motionFile holds turbine rows only (deck/motion_file), so nothing
+  // would drive a Coupled/Vessel point.
+  if (o.motion_file.value && !deck.turbines.empty())
+    for (const Point& p : deck.points)
+      if (p.kind == PointKind::kCoupled)
+        v.error(p.line, "POINT " + std::to_string(p.id) + " type " + p.type_as_written +
+                            " cannot be driven on a TURBINES deck with a motionFile: its rows are turbine rows "
+                            "(time J x y z q0 q1 q2 q3 ...); make it a Turbine<J> point");
   for (const Point& p : deck.points)
     if (p.kind == PointKind::kTurbine && !find_turbine(deck, p.object_id))
       v.error(p.line, "POINT " + std::to_string(p.id) + " type " + p.type_as_written + " needs turbine " +

@@ -363,8 +363,8 @@ std::vector<Case> cases() {
   c.push_back({"VesselMotionWithRods",
                with_section("ROD TYPES", "r 1 100 1 1 0 0\n--- RODS ---\n1 r Free 0 0 -5 0 0 5 2",
                             insert_after(19, "v.txt vesselMotion")),
-               "deck line 20: OPTIONS vesselMotion and vesselRAO are not supported on decks with RODS, Rigid6 BODIES "
-               "or TURBINES"});
+               "deck line 20: OPTIONS vesselMotion and vesselRAO are not supported on decks with RODS or Rigid6 "
+               "BODIES"});
   // Objects.
   c.push_back({"BodyColumns", with_section("BODIES", "1 Rigid6 0 0 0 0 0 0 1e4 10 0 0 0 1 1 1e4"),
                "deck line 21: BODIES row needs 15 cols (ID Type X Y Z Roll Pitch Yaw Mass Vol C33 C44 C55 CdA Ca) plus "

@@ -52,12 +52,14 @@ void cabledyn::capi::refuse_host_owned_features(const cabledyn::deck::Deck& deck
   refuse_section(deck.failures, "FAILURE", "line failures run in the standalone driver and the OpenFAST module");
   if (!host_sets_controls)
     refuse_section(deck.controls, "CONTROL", "this face has no control-channel call: CableDyn_SetLineControl sets them");
-  refuse_section(deck.turbines, "TURBINES", "FAST.Farm turbine points run in the OpenFAST module");
+  refuse_section(deck.turbines, "TURBINES",
+                 "FAST.Farm coupling is not built yet; the standalone driver runs TURBINES decks");
   for (const cabledyn::deck::Point& point : deck.points) {
     using Kind = cabledyn::deck::PointKind;
     if (point.kind == Kind::kTurbine)
       throw InputError("deck line " + std::to_string(point.line), "POINTS type \"" + point.type_as_written + "\"",
-                       "is not supported through the C ABI (FAST.Farm turbine points run in the OpenFAST module)");
+                       "is not supported through the C ABI (FAST.Farm coupling is not built yet; the standalone "
+                       "driver runs TURBINES decks)");
   }
   // Prescribed bodies and the standalone vessel need a 6-DOF host motion the ABI does not carry
   // yet; the MoorDyn face carries Coupled bodies (its 6-entry coupled blocks) and nothing else.

@@ -10,7 +10,9 @@
 #include "cabledyn_core/env/airy_wave.hpp"
 #include "cabledyn_core/env/sea_state.hpp"
 #include "cabledyn_core/math/euler_angles.hpp"
+#include "cabledyn_core/deck/motion_file.hpp"
 #include "cabledyn_core/model/sea_from_deck.hpp"
+#include "cabledyn_core/model/turbines.hpp"
 #include "cabledyn_core/model/vessel_files.hpp"
 #include "cabledyn_core/object/vessel_rao.hpp"
 #include "cabledyn_core/object/vessel_record.hpp"
@@ -54,6 +56,21 @@ void add_bodies(const deck::Deck& deck, ModelSpec& spec) {
     out.motion = std::make_shared<object::HeldPose>(vec(body.position), math::rigid6_rotation(angles));
     out.deck_line = body.line;
     spec.bodies.push_back(out);
+  }
+}
+
+// TURBINES: each turbine a prescribed body (model/turbines: its PtfmInit pose, or its
+// motionFile rows); its Turbine<J> points ride on it at their turbine-local offsets.
+void add_turbines(const deck::Deck& deck, ModelSpec& spec) {
+  if (deck.turbines.empty()) return;
+  for (BodySpec& body : turbine_bodies(deck, deck::read_turbine_motion_file(deck))) spec.bodies.push_back(std::move(body));
+  for (const deck::Point& point : deck.points) {
+    if (point.kind != deck::PointKind::kTurbine) continue;
+    for (PointSpec& out : spec.points)
+      if (out.id == point.id) {
+        out.kind = PointKind::kBody;  // position: the turbine-local offset
+        out.body = turbine_body_id(point.object_id);
+      }
   }
 }
 
@@ -210,7 +227,8 @@ std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck) {
   if (!deck.rods.empty()) out.push_back(unsupported(first_line(deck.rods), "RODS", kLaterPoints));
   if (!deck.external_loads.empty())
     out.push_back(unsupported(first_line(deck.external_loads), "EXTERNAL LOADS", kLaterPoints));
-  if (!deck.turbines.empty()) out.push_back(unsupported(first_line(deck.turbines), "TURBINES", "OpenFAST issue"));
+  // TURBINES run standalone (add_turbines); the coupled faces refuse them by name
+  // (capi::refuse_host_owned_features: FAST.Farm coupling is a later issue).
   if (!deck.attachments.empty()) out.push_back(unsupported(first_line(deck.attachments), "ATTACHMENTS", kLaterBending));
   // END CONNECTIONS: pinned, rotational-spring and Rigid ends run (model/hermite_lines.cpp);
   // the torsion columns do not (no torsion model).
@@ -230,7 +248,9 @@ std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck) {
     has_free_points = has_free_points || free;
     const deck::Body* body = point.kind == deck::PointKind::kBody ? deck::find_body(deck, point.object_id) : nullptr;
     const bool prescribed_body = body && body->kind == deck::BodyKind::kCoupled;
-    if (point.kind != deck::PointKind::kFixed && point.kind != deck::PointKind::kCoupled && !free && !prescribed_body)
+    const bool turbine = point.kind == deck::PointKind::kTurbine && deck::find_turbine(deck, point.object_id);
+    if (point.kind != deck::PointKind::kFixed && point.kind != deck::PointKind::kCoupled && !free && !prescribed_body &&
+        !turbine)
       out.push_back(unsupported(point.line, "POINTS type \"" + point.type_as_written + "\"", kLaterPoints));
   }
   if (has_free_points && deck.options.body_scheme.value == deck::BodyScheme::kStaggered)
@@ -411,6 +431,7 @@ ModelSpec deck_to_spec(const deck::Deck& deck, std::vector<MotionSample> motion)
   spec.sea = sea_from_deck(deck);
   spec.motion = std::move(motion);
   add_bodies(deck, spec);
+  add_turbines(deck, spec);
   add_vessel(deck, spec);
   for (const deck::Failure& row : deck.failures)
     spec.failures.push_back({row.id, row.point_id, row.line_ids, row.fail_time, row.fail_tension, row.line});

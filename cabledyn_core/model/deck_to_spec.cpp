@@ -313,12 +313,8 @@ std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck) {
     out.push_back(refused(o.vessel_rao.line, "OPTIONS vesselMotion and vesselRAO are mutually exclusive"));
   if ((o.vessel_motion.value || o.vessel_rao.value) && o.motion_file.value)
     out.push_back(refused(o.motion_file.line, "OPTIONS motionFile and vesselMotion/vesselRAO are mutually exclusive"));
-  if ((o.vessel_motion.value || o.vessel_rao.value) && has_free_points)
-    out.push_back(unsupported(std::max(o.vessel_motion.line, o.vessel_rao.line),
-                              "vesselMotion/vesselRAO with Free/Connect points", kLaterPoints));
-  else if ((o.vessel_motion.value || o.vessel_rao.value) && !deck.failures.empty())
-    out.push_back(unsupported(std::max(o.vessel_motion.line, o.vessel_rao.line),
-                              "vesselMotion/vesselRAO with FAILURE rows (reserve free points)", kLaterPoints));
+  // vesselMotion/vesselRAO beside Free/Connect points and FAILURE rows: the vessel carries the
+  // Coupled/Vessel points, the free and reserve points join the line system (docs/bodies_vessels.md).
   if (o.n_modes.value > 0) out.push_back(unsupported(o.n_modes.line, "nModes", "modal-analysis issue"));
   return out;
 }

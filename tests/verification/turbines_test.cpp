@@ -21,6 +21,7 @@
 
 #include <Eigen/Geometry>
 
+#include "cabledyn_core/base/errors.hpp"
 #include "cabledyn_core/deck/parser.hpp"
 #include "cabledyn_core/model/deck_to_spec.hpp"
 #include "cabledyn_core/model/model.hpp"
@@ -273,6 +274,26 @@ TEST(Turbines, APureYawQuaternionHistoryGivesTheRotatedPositions) {
   }
   EXPECT_LT(worst_march, 1e-9);
   EXPECT_TRUE(std::isfinite(model.lines()[0].end_force.norm()));
+}
+
+// A turbine row pitched to 90 deg has no Euler-angle rates for the interpolant: refused with the
+// turbine and the file line named.
+TEST(Turbines, ARowPitchedTo90DegreesIsRefusedWithItsLine) {
+  std::string rows = turbine_rows(AxisMotion{}, 2.0);
+  const std::string pitched = "1.5 1 100 50 0 0.70710678118654757 0 0.70710678118654757 0 "
+                              "0 0 0 0 0 0 0 0 0 0 0 0";
+  const std::size_t at = rows.find("\n1.5 1 ");
+  ASSERT_NE(at, std::string::npos);
+  rows.replace(at + 1, rows.find('\n', at + 1) - at - 1, pitched);
+  try {
+    deck_to_spec(deck::read_deck(write_files("pitched", one_turbine_deck(kMotionOptions), rows)));
+    FAIL() << "a turbine row at pitch 90 deg was accepted";
+  } catch (const InputError& error) {
+    const std::string text = error.what();
+    EXPECT_NE(text.find("motionFile turbine 1"), std::string::npos) << text;
+    EXPECT_NE(text.find("line 17"), std::string::npos) << text;  // the comment row, then t = 0 ... 1.5
+    EXPECT_NE(text.find("pitch is at +-90 deg"), std::string::npos) << text;
+  }
 }
 
 }  // namespace

@@ -237,8 +237,10 @@ io::StaticProfileRoute profile_route(const model::Model& model) {
   return model.lines().empty() ? io::StaticProfileRoute::kHermite : io::StaticProfileRoute::kCoupled;
 }
 
-// The .out title of a dynamic run: EI = 0 lines, bending cables only, or both.
+// The .out title of a dynamic run: free Rigid6 bodies, EI = 0 lines, bending cables only, or both.
 io::OutputRoute dynamic_route(const model::ModelSpec& spec) {
+  for (const model::BodySpec& body : spec.bodies)
+    if (body.free) return io::OutputRoute::kRigid6;
   if (spec.hermite_lines.empty()) return io::OutputRoute::kDynamicLine;
   return spec.lines.empty() ? io::OutputRoute::kHermite : io::OutputRoute::kMixed;
 }

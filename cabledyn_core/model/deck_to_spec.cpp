@@ -42,17 +42,47 @@ const deck::LineType& line_type(const deck::Deck& deck, const std::string& name,
   return *type;
 }
 
-// Coupled/Vessel BODIES: standalone, the pose is held at the deck's (the host drives it through
-// the C ABI); Body<N> points ride on it.
+// BODIES: a Coupled/Vessel body is held at the deck's pose standalone (the host drives it
+// through the C ABI); a Rigid6 body is free (docs/bodies_vessels.md "Free Rigid6 bodies"), with
+// the EXTERNAL LOADS rows on it. Body<N> points ride on either.
 void add_bodies(const deck::Deck& deck, ModelSpec& spec) {
+  const deck::Options& o = deck.options;
   for (const deck::Body& body : deck.bodies) {
-    if (body.kind != deck::BodyKind::kCoupled) continue;
+    if (body.kind != deck::BodyKind::kCoupled && body.kind != deck::BodyKind::kRigid6) continue;
     const math::Rigid6Angles angles =
         math::rigid6_angles_from_degrees(body.attitude_deg[0], body.attitude_deg[1], body.attitude_deg[2]);
     BodySpec out;
     out.id = body.id;
-    out.motion = std::make_shared<object::HeldPose>(vec(body.position), math::rigid6_rotation(angles));
+    const Eigen::Matrix3d rotation = math::rigid6_rotation(angles);
+    out.motion = std::make_shared<object::HeldPose>(vec(body.position), rotation);
     out.deck_line = body.line;
+    if (body.kind == deck::BodyKind::kRigid6) {
+      FreeBodySpec free;
+      object::RigidBodyParams& p = free.params;
+      p.mass = body.mass;
+      p.inertia = vec(body.inertia);
+      // A CableDyn row has its CG at the reference point; a MoorDyn row gives the offset.
+      if (body.form == deck::BodyRowForm::kMoorDyn) p.center_of_gravity = vec(body.center_of_gravity);
+      p.volume = body.volume;
+      p.c33 = body.c33;
+      p.c44 = body.c44;
+      p.c55 = body.c55;
+      p.drag_area = body.cda;
+      p.added_mass_coefficient = body.ca;
+      p.sphere_wetting = o.body_wetting.value == deck::BodyWetting::kSphere;
+      p.fluid_inertia = o.body_hydro.value == deck::BodyHydrodynamics::kMorison;
+      p.reference_position = vec(body.position);
+      p.reference_rotation = rotation;
+      for (const deck::ExternalLoad& load : deck.external_loads) {
+        if (load.body_id != body.id) continue;
+        p.external.push_back({load.frame == deck::ExternalLoad::Frame::kLocal, vec(load.force),
+                              vec(load.linear_damping), vec(load.quadratic_damping)});
+      }
+      free.staggered_requested = o.body_scheme.value == deck::BodyScheme::kStaggered;
+      free.substeps = o.body_substep.value == deck::BodySubstep::kAccuracy;
+      free.at_deck_pose = o.body_ic.value == deck::BodyInitialCondition::kDeck;
+      out.free = std::move(free);
+    }
     spec.bodies.push_back(out);
   }
 }
@@ -198,18 +228,57 @@ line::TensionLineType solver_line_type(const deck::Deck& deck, const deck::LineT
   return solver_type;
 }
 
+// A free Rigid6 body steps with its EI = 0 lines held on its points; what it cannot carry yet is
+// refused by name: a finite-EI line on it (its end force would lag a step, and a clamped END
+// CONNECTION needs the monolithic body scheme, which is not built), and a line from it to a
+// Free/Connect point (the free-point junction does not see the body).
+void refuse_unbuilt_free_body_lines(const deck::Deck& deck, std::vector<deck::Diagnostic>& out) {
+  const auto on_free_body = [&](const deck::LineEnd& end) {
+    const deck::Point* point = nullptr;
+    for (const deck::Point& candidate : deck.points)
+      if (candidate.id == end.id) point = &candidate;
+    if (!point || point->kind != deck::PointKind::kBody) return 0;
+    const deck::Body* body = deck::find_body(deck, point->object_id);
+    return body && body->kind == deck::BodyKind::kRigid6 ? body->id : 0;
+  };
+  const auto on_free_point = [&](const deck::LineEnd& end) {
+    for (const deck::Point& candidate : deck.points)
+      if (candidate.id == end.id)
+        return candidate.kind == deck::PointKind::kFree || candidate.kind == deck::PointKind::kConnect;
+    return false;
+  };
+  for (const deck::Line& line : deck.lines) {
+    if (line.end_a.kind != deck::LineEnd::Kind::kPoint || line.end_b.kind != deck::LineEnd::Kind::kPoint) continue;
+    const int body = std::max(on_free_body(line.end_a), on_free_body(line.end_b));
+    if (body == 0) continue;
+    const std::string name = "LINE " + std::to_string(line.id) + " on the free Rigid6 BODY " + std::to_string(body);
+    if (all_sections_bending(deck, line) || any_section_bending(deck, line))
+      out.push_back(unsupported(line.line, "a finite-EI " + name + " (and any END CONNECTION on a free body, "
+                                                               "which needs the monolithic body scheme)",
+                                kLaterPoints));
+    else if (on_free_point(line.end_a) || on_free_point(line.end_b))
+      out.push_back(unsupported(line.line, name + " to a Free/Connect point", kLaterPoints));
+  }
+}
+
 }  // namespace
 
 std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck) {
   std::vector<deck::Diagnostic> out;
   const auto first_line = [](const auto& rows) { return rows.empty() ? 0 : rows.front().line; };
-  // Coupled/Vessel bodies are prescribed (held at their deck pose standalone); free bodies wait.
+  // Coupled/Vessel bodies are prescribed (held at their deck pose standalone), Rigid6 bodies
+  // are free (the staggered body scheme); Point3 bodies wait.
   for (const deck::Body& body : deck.bodies)
-    if (body.kind == deck::BodyKind::kPoint3 || body.kind == deck::BodyKind::kRigid6)
-      out.push_back(unsupported(body.line, "BODIES", kLaterPoints));  // free Point3/Rigid6 bodies
+    if (body.kind == deck::BodyKind::kPoint3)
+      out.push_back(unsupported(body.line, "BODIES Point3 (BODY " + std::to_string(body.id) + ")", kLaterPoints));
   if (!deck.rods.empty()) out.push_back(unsupported(first_line(deck.rods), "RODS", kLaterPoints));
-  if (!deck.external_loads.empty())
-    out.push_back(unsupported(first_line(deck.external_loads), "EXTERNAL LOADS", kLaterPoints));
+  for (const deck::ExternalLoad& load : deck.external_loads) {
+    const deck::Body* body = deck::find_body(deck, load.body_id);
+    if (body && body->kind != deck::BodyKind::kRigid6)
+      out.push_back(refused(load.line, "EXTERNAL LOADS " + std::to_string(load.id) + " on " + load.object_as_written +
+                                           ": external loads apply to free Rigid6 bodies only"));
+  }
+  refuse_unbuilt_free_body_lines(deck, out);
   if (!deck.turbines.empty()) out.push_back(unsupported(first_line(deck.turbines), "TURBINES", "OpenFAST issue"));
   if (!deck.attachments.empty()) out.push_back(unsupported(first_line(deck.attachments), "ATTACHMENTS", kLaterBending));
   // END CONNECTIONS: pinned, rotational-spring and Rigid ends run (model/hermite_lines.cpp);
@@ -229,15 +298,20 @@ std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck) {
     const bool free = point.kind == deck::PointKind::kFree || point.kind == deck::PointKind::kConnect;
     has_free_points = has_free_points || free;
     const deck::Body* body = point.kind == deck::PointKind::kBody ? deck::find_body(deck, point.object_id) : nullptr;
-    const bool prescribed_body = body && body->kind == deck::BodyKind::kCoupled;
-    if (point.kind != deck::PointKind::kFixed && point.kind != deck::PointKind::kCoupled && !free && !prescribed_body)
+    const bool built_body = body && (body->kind == deck::BodyKind::kCoupled || body->kind == deck::BodyKind::kRigid6);
+    if (point.kind != deck::PointKind::kFixed && point.kind != deck::PointKind::kCoupled && !free && !built_body)
       out.push_back(unsupported(point.line, "POINTS type \"" + point.type_as_written + "\"", kLaterPoints));
   }
   if (has_free_points && deck.options.body_scheme.value == deck::BodyScheme::kStaggered)
     out.push_back(unsupported(deck.options.body_scheme.line, "bodyScheme staggered with Free/Connect points",
                               kLaterPoints));
   // FAILURE rows run on the monolithic junction scheme (their reserve points are free points).
-  if (!deck.failures.empty() && !has_free_points && deck.options.body_scheme.value == deck::BodyScheme::kStaggered)
+  // On a Rigid6 deck the bodies keep their staggered step and the reserve points run on the
+  // line system's scheme (spec "Line failure").
+  const bool has_free_bodies = std::any_of(deck.bodies.begin(), deck.bodies.end(),
+                                           [](const deck::Body& b) { return b.kind == deck::BodyKind::kRigid6; });
+  if (!deck.failures.empty() && !has_free_points && !has_free_bodies &&
+      deck.options.body_scheme.value == deck::BodyScheme::kStaggered)
     out.push_back(unsupported(deck.options.body_scheme.line,
                               "bodyScheme staggered with FAILURE rows (the reserve points run on the "
                               "monolithic scheme)",

@@ -49,6 +49,7 @@ Model::Model(ModelSpec spec, MessageSink* messages)
       throw InputError("point " + std::to_string(spec_.points[k].id), "Body", "refers to a body that does not exist",
                        std::to_string(spec_.points[k].body));
   }
+  build_free_bodies();  // Rigid6 bodies (model/rigid_body_dynamics.cpp)
   for (const MotionSample& sample : spec_.motion) {
     const int index = point_index(sample.point);
     if (index < 0 || (spec_.points[index].kind != PointKind::kCoupled && spec_.points[index].kind != PointKind::kVessel))
@@ -157,7 +158,7 @@ dynamics::EndMotion Model::point_motion(int index, double t) const {
   if (static_cast<std::size_t>(index) >= first_reserve) return point_motion(failures_[index - first_reserve].point, t);
   // A body point rides on its body; a host (the C ABI) drives the other held points.
   if (point.kind == PointKind::kBody) {
-    const object::CarriedPoint carried = object::carry(spec_.bodies[body_of_point_[index]].motion->at(t), point.position);
+    const object::CarriedPoint carried = object::carry(body_motion(body_of_point_[index], t), point.position);
     return {carried.position, carried.velocity, carried.acceleration};
   }
   if (host_motion_.active()) return host_motion_.at(static_cast<std::size_t>(index), t, time_);
@@ -216,6 +217,7 @@ void Model::solve_statics() {
                       ", " + std::to_string(result.iterations) + " iterations)");
   }
   solve_hermite_statics();
+  if (!free_bodies_.empty()) solve_free_body_statics();
   if (!free_points_.empty() && !spec_.points_at_deck_position) solve_free_point_statics();
   refresh_results();
 }
@@ -224,12 +226,19 @@ void Model::start_dynamics() {
   for (auto& runtime : lines_)
     runtime->stepper->initialize(runtime->committed, end_motions(*runtime, time_), time_);
   start_hermite_dynamics();
+  if (!free_bodies_.empty()) start_free_body_dynamics();
   if (!free_points_.empty()) start_free_point_dynamics();
   refresh_results();
 }
 
 void Model::advance(double dt) {
   require_positive(dt, spec_.name, "time step");
+  // A free body's explicit position update divides the step (omega dt_sub <= 0.4).
+  last_body_substeps_ = free_bodies_.empty() ? 1 : free_body_substeps(dt);
+  for (int k = 0; k < last_body_substeps_; ++k) advance_step(dt / last_body_substeps_);
+}
+
+void Model::advance_step(double dt) {
   const double t = time_;
   // CONTROL: the commands at t + dt are checked before anything steps (nothing commits on a
   // non-positive End-A element); the lines take them at each step's alpha level.
@@ -242,6 +251,7 @@ void Model::advance(double dt) {
   last_iterations_ = 0;
   last_max_iterations_ = 0;
   last_converged_ = true;
+  if (!free_bodies_.empty()) predict_free_bodies(t, dt);  // the staggered predictor
   for (std::size_t l = 0; l < lines_.size(); ++l) {
     auto& runtime = lines_[l];
     if (std::find(system_lines_.begin(), system_lines_.end(), static_cast<int>(l)) != system_lines_.end()) continue;
@@ -261,6 +271,7 @@ void Model::advance(double dt) {
   step_hermite_lines(t, dt);
   // The line system commits its own lines and points, or throws before anything commits.
   if (!free_points_.empty()) advance_line_system(t, dt);
+  if (!free_bodies_.empty()) correct_free_bodies(t, dt);  // the 6-DOF corrector at t + dt
   commit_hermite_lines();
   for (std::size_t l = 0; l < lines_.size(); ++l)
     if (std::find(system_lines_.begin(), system_lines_.end(), static_cast<int>(l)) == system_lines_.end())
@@ -307,7 +318,7 @@ void Model::refresh_results() {
   // A body takes the line-end forces of its points and their moment about its reference.
   for (std::size_t b = 0; b < body_results_.size(); ++b) {
     BodyResult& body = body_results_[b];
-    body.motion = spec_.bodies[b].motion->at(time_);
+    body.motion = body_motion(static_cast<int>(b), time_);
     std::vector<Eigen::Vector3d> positions, forces;
     for (std::size_t k = 0; k < point_results_.size(); ++k)
       if (body_of_point_[k] == static_cast<int>(b)) {
@@ -318,6 +329,7 @@ void Model::refresh_results() {
     body.force = load.force;
     body.moment = load.moment;
   }
+  refresh_free_body_results();
 }
 
 // ---- Access for host coupling and checkpoints (model.hpp) ----

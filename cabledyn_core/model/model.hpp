@@ -300,6 +300,16 @@ class Model {
   /// Undoes every host detachment (newest first) and replays these in order (a restore; the
   /// states are the caller's to set after it). Throws InputError as detach_line_end does.
   void set_host_detachments(const std::vector<HostDetachment>& detachments);
+  // ---- Free Rigid6 bodies (model/rigid_body_statics.cpp, rigid_body_dynamics.cpp;
+  // docs/bodies_vessels.md "Free Rigid6 bodies").
+  /// The free bodies' committed motion, in BODIES order of the free ones (model_checkpoint,
+  /// format 6); set_free_body_motions() puts it back (sizes checked), refresh() after it.
+  std::vector<object::RigidMotion> free_body_motions() const;
+  void set_free_body_motions(const std::vector<object::RigidMotion>& motions);
+  /// True when the model has a free body (the driver's "Rigid6 dynamic" route).
+  bool has_free_bodies() const noexcept { return !free_bodies_.empty(); }
+  /// Sub-steps of the last advance() (1: not divided) and the largest over the run.
+  int last_body_substeps() const noexcept { return last_body_substeps_; }
 
  private:
   struct LineRuntime;
@@ -341,6 +351,22 @@ class Model {
   void fire_failure(std::size_t row, bool by_tension, double time, const std::vector<double>* replay_tensions);
   void undo_last_host_detachment();
   int detach(int point_id, int line_id, const HostDetachment* replay);
+  // One step of advance() (a free body's sub-step when it divides dt).
+  void advance_step(double dt);
+  // ---- Free Rigid6 bodies: statics, the staggered step (predictor before the lines, the
+  // corrector after them), the sub-step rule and the body results.
+  struct FreeBody;
+  void build_free_bodies();
+  void solve_free_body_statics();
+  void start_free_body_dynamics();
+  int free_body_substeps(double dt) const;
+  void predict_free_bodies(double t, double dt);
+  void correct_free_bodies(double t, double dt);
+  object::RigidMotion body_motion(int body, double t) const;
+  void refresh_free_body_results();
+  std::vector<FreeBody> free_bodies_;
+  std::vector<int> free_body_of_body_;  // index into spec_.bodies -> free body index, or -1
+  int last_body_substeps_{1};
 
   ModelSpec spec_;
   std::shared_ptr<env::HostFluidField> host_fluid_;  // spec_.sea when a host samples the fluid

@@ -328,6 +328,58 @@ bool same_detachments(const std::vector<Model::HostDetachment>& a, const std::ve
   return true;
 }
 
+// The free-body part (format 6, after the host EA; only in a model with free bodies, so a
+// record of a model without them is laid out as format 5): the count, then per free Rigid6
+// body its committed position, velocity, acceleration, rotation (row-major), omega and alpha.
+constexpr int kValuesPerFreeBody = 24;
+std::size_t free_body_size(const Model& model) {
+  const std::size_t count = model.free_body_motions().size();
+  return count == 0 ? 0 : 4 + 8 * kValuesPerFreeBody * count;
+}
+
+void write_free_bodies(const Model& model, std::vector<std::uint8_t>& out) {
+  const std::vector<object::RigidMotion> motions = model.free_body_motions();
+  if (motions.empty()) return;
+  put_u32(static_cast<std::uint32_t>(motions.size()), out);
+  for (const object::RigidMotion& m : motions) {
+    for (const Eigen::Vector3d* v : {&m.position, &m.velocity, &m.acceleration})
+      for (int c = 0; c < 3; ++c) put_f64((*v)[c], out);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) put_f64(m.rotation(r, c), out);
+    for (const Eigen::Vector3d* v : {&m.omega, &m.alpha})
+      for (int c = 0; c < 3; ++c) put_f64((*v)[c], out);
+  }
+}
+
+// Reads the free-body part at offset (advanced past it); validated, the model untouched.
+std::vector<object::RigidMotion> read_free_bodies(const Model& model, std::span<const std::uint8_t> record,
+                                                  std::uint32_t version, std::size_t body, std::size_t& offset) {
+  const std::size_t expected = model.free_body_motions().size();
+  if (expected == 0) return {};
+  if (version < 6)
+    throw InputError(kObject, "format version", "carries no free-body state: this model has free Rigid6 bodies",
+                     std::to_string(version));
+  if (body - offset < 4) throw InputError(kObject, "size", "ends before the free-body record");
+  const std::uint32_t count = get_u32(record.data() + offset);
+  offset += 4;
+  if (count != expected) throw InputError(kObject, "free body count", mismatch(expected, count));
+  if (body - offset < 8 * kValuesPerFreeBody * static_cast<std::size_t>(count))
+    throw InputError(kObject, "size", "ends inside the free-body record");
+  std::vector<object::RigidMotion> motions(count);
+  for (object::RigidMotion& m : motions) {
+    for (Eigen::Vector3d* v : {&m.position, &m.velocity, &m.acceleration})
+      for (int c = 0; c < 3; ++c, offset += 8) (*v)[c] = get_f64(record.data() + offset);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c, offset += 8) m.rotation(r, c) = get_f64(record.data() + offset);
+    for (Eigen::Vector3d* v : {&m.omega, &m.alpha})
+      for (int c = 0; c < 3; ++c, offset += 8) (*v)[c] = get_f64(record.data() + offset);
+    if (!m.position.allFinite() || !m.velocity.allFinite() || !m.acceleration.allFinite() ||
+        !m.rotation.allFinite() || !m.omega.allFinite() || !m.alpha.allFinite())
+      throw InputError(kObject, "free body motion", "is not finite");
+  }
+  return motions;
+}
+
 std::size_t record_size(const Model& model, std::uint32_t version) {
   std::size_t size = kHeaderSize + model.points().size() * kValuesPerPoint * 8 + kChecksumSize +
                      failure_size(model) + (version >= 4 ? host_fluid_size(model) : 0) +
@@ -335,6 +387,7 @@ std::size_t record_size(const Model& model, std::uint32_t version) {
   for (const LineResult& line : model.lines())
     size += dynamics::line_state_record_size(dynamics::line_state_shape(*line.line));
   if (version >= 5) size += 8 * model.lines().size() + detachment_size(model);  // host EA, detachments
+  if (version >= 6) size += free_body_size(model);
   return version >= 3 ? size + extension_size(model) : size;
 }
 
@@ -427,6 +480,7 @@ std::vector<std::uint8_t> save_state(const Model& model) {
   }
   for (const LineResult& line : model.lines()) dynamics::write_line_state(*line.state, out);
   for (const LineResult& line : model.lines()) put_f64(line.line->host_axial_stiffness(), out);
+  write_free_bodies(model, out);
   write_failures(model, out);
   const Model::JunctionMemory memory = model.junction_memory();
   put_u32(static_cast<std::uint32_t>(memory.free_points.size()), out);
@@ -613,6 +667,7 @@ void restore_after_detachments(Model& model, std::span<const std::uint8_t> recor
       host_axial_stiffness[k] = value;
     }
   }
+  const std::vector<object::RigidMotion> free_bodies = read_free_bodies(model, record, version, body, offset);
   const std::vector<Model::FailureRecord> failure_records = read_failures(model, record, body, offset);
   // The host-fluid part is the record's last: what is before it parses as format 3.
   std::size_t body_before_fluid = body;
@@ -624,6 +679,7 @@ void restore_after_detachments(Model& model, std::span<const std::uint8_t> recor
   // they are replayed now and undone if the rest of the record does not fit.
   const std::vector<Model::FailureRecord> previous_failures = model.failure_records();
   const Model::JunctionMemory previous_memory = model.junction_memory();
+  const std::vector<object::RigidMotion> previous_bodies = model.free_body_motions();
   if (failures) model.set_failure_records(failure_records);
   // The host field goes in before the state is refreshed (the refresh reads it); the lines
   // hold it by address, so it is assigned in place and assigned back on failure.
@@ -635,10 +691,12 @@ void restore_after_detachments(Model& model, std::span<const std::uint8_t> recor
   try {
     if (failures && record.size() != record_size(model, version))
       throw InputError(kObject, "size", mismatch(record_size(model, version), record.size()));
+    model.set_free_body_motions(free_bodies);  // before the refresh that ends the apply
     read_junction_and_apply(model, record, body_before_fluid, offset, version, get_f64(record.data() + 24), motions,
                             states, host_axial_stiffness);
   } catch (...) {
     if (previous_fluid) *model.host_fluid() = *previous_fluid;
+    model.set_free_body_motions(previous_bodies);
     if (failures) {
       model.set_failure_records(previous_failures);
       model.set_junction_memory(previous_memory);

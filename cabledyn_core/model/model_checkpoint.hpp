@@ -8,9 +8,9 @@
 // fired (their reserve points are free points), each bending cable's state, the host's
 // point fluid fields and the held samples of a host-sampled node fluid.
 //
-// Record layout (format version 5), every field little-endian whatever the host:
+// Record layout (format version 6), every field little-endian whatever the host:
 //   bytes 0-3     magic "CDCK"
-//   bytes 4-7     format version, uint32 (5)
+//   bytes 4-7     format version, uint32 (6)
 //   bytes 8-15    total record size in bytes, uint64 (checksum included)
 //   bytes 16-23   model fingerprint, uint64 (model_fingerprint)
 //   bytes 24-31   model time, binary64 (s)
@@ -24,6 +24,9 @@
 //   then          L line state records ("CDLS", dynamics/line_state_io.hpp), in line order
 //   then          (format 5) L binary64: the EA a host set on each line (MoorDyn's
 //                 SetLineConstantEA; NaN: each element its section's)
+//   then          (format 6, only in a model with free Rigid6 bodies) their count, uint32, then per body 24
+//                 binary64: committed position, velocity, acceleration, rotation (row-major),
+//                 angular velocity and acceleration (global axes)
 //   then          only in a model with FAILURE rows (docs/line_failure.md): the row count R,
 //                 uint32; per row its state, uint32 (0 not fired, 1 fired by FailTime, 2 by
 //                 FailTen), the time it fired, binary64, and per listed line the end tension it
@@ -49,7 +52,8 @@
 //                 points, and the other way round
 //   last 8 bytes  FNV-1a 64 checksum of every byte before it, uint64
 //
-// Format 4 is format 5 without the host-detachment and host-EA parts (none; the deck's EA), format 3 also without
+// Format 5 is format 6 without the free-body part (restored only into a model without free
+// bodies). Format 4 is format 5 without the host-detachment and host-EA parts (none; the deck's EA), format 3 also without
 // the host-fluid part, format 2 also without the two last parts; all are still restored (format
 // 2 into a model without bending cables, the host point fluid then off; neither 2 nor 3 into a
 // model that reads host node samples). A line's whole-line length (a host's, flag 2.0 in its
@@ -65,9 +69,9 @@
 
 namespace cabledyn::model {
 
-inline constexpr std::uint32_t kCheckpointFormatVersion = 5;
-/// Records of formats 2 (no bending cables, no host point fluid), 3 (no host node fluid) and
-/// 4 (no host EA) are still restored.
+inline constexpr std::uint32_t kCheckpointFormatVersion = 6;
+/// Records of formats 2 (no bending cables, no host point fluid), 3 (no host node fluid),
+/// 4 (no host EA) and 5 (no free bodies) are still restored (not into a model with free bodies).
 inline constexpr std::uint32_t kOldestCheckpointFormatVersion = 2;
 
 /// FNV-1a 64 of bytes, continuing from hash (the offset basis by default).

@@ -88,4 +88,17 @@ struct Model::SystemState {
   std::vector<dynamics::TensionLineState> lines;  // per system line (system_lines_ order)
 };
 
+/// A free Rigid6 body: its parameters and committed motion, and during a step the staggered
+/// predictor's motion at the step's end (what its points carry to the lines then).
+struct Model::FreeBody {
+  int body{-1};  // index into spec_.bodies
+  std::string name;
+  object::RigidBodyParams params;
+  object::RigidMotion committed;
+  object::RigidMotion predicted;
+  double step_end{0.0};   // t + dt of the step under way
+  bool stepping{false};   // between the predictor and the corrector
+  double length_scale{1.0};  // its largest attachment arm (m), at least 1
+};
+
 }  // namespace cabledyn::model

@@ -17,6 +17,7 @@
 #include "cabledyn_core/line/hermite_line.hpp"
 #include "cabledyn_core/line/tension_line.hpp"
 #include "cabledyn_core/object/point.hpp"
+#include "cabledyn_core/object/rigid_body.hpp"
 #include "cabledyn_core/object/rigid_motion.hpp"
 #include "cabledyn_core/statics/point_equilibrium.hpp"
 
@@ -39,12 +40,28 @@ struct PointSpec {
   int body{0};                                       ///< kBody only: the BodySpec id
 };
 
-/// A body whose 6-DOF pose is prescribed (a Fixed body, or a Coupled body driven by the host
-/// or held at its deck pose): it carries its kBody points rigidly (docs/bodies_vessels.md).
+/// What makes a body free (a Rigid6 row): its parameters and how it is stepped
+/// (docs/bodies_vessels.md "Free Rigid6 bodies").
+struct FreeBodySpec {
+  object::RigidBodyParams params;
+  /// bodyScheme staggered was asked for; false (the default monolithic) runs staggered too,
+  /// with a note (the monolithic body scheme is not built).
+  bool staggered_requested{true};
+  /// bodySubstep accuracy: each step divided so that omega dt_sub <= 0.4; none: never divided.
+  bool substeps{true};
+  /// bodyIC deck: the body starts at its deck pose, at rest, instead of its static equilibrium.
+  bool at_deck_pose{false};
+};
+
+/// A body: prescribed (a Fixed body, or a Coupled body driven by the host or held at its deck
+/// pose) or free (a Rigid6 row, `free` set). It carries its kBody points rigidly
+/// (docs/bodies_vessels.md).
 struct BodySpec {
   int id{0};
-  /// The pose and its rates; never null once the model is built.
+  /// The pose and its rates; never null once the model is built. A free body: its deck pose
+  /// (the initial guess of its statics and the reference of its hydrostatic restoring).
   std::shared_ptr<const object::RigidMotionSource> motion;
+  std::optional<FreeBodySpec> free;
   int deck_line{0};
 };
 

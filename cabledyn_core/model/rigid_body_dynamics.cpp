@@ -73,7 +73,7 @@ void Model::build_free_bodies() {
       }
     free_body_of_body_[b] = static_cast<int>(free_bodies_.size());
     if (messages_ && !body.free->staggered_requested && free_bodies_.empty())
-      messages_->info(free.name + ": the monolithic body scheme is not built; the free bodies run on bodyScheme "
+      messages_->warning(free.name + ": the monolithic body scheme is not built; the free bodies run on bodyScheme "
                                   "staggered");
     free_bodies_.push_back(std::move(free));
   }

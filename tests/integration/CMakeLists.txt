@@ -103,11 +103,11 @@ if(EXISTS "${SHARED_DECKS}")
     ARGS spread_3line_chain.dat ${RUN_DIR}/spread3
     STDERR "Line 1 fairlead effective tension:  2.43712E\\+006 N|force \\[Fx, Fy, Fz\\]: \\[ 1.35070E\\+006,  0.00000E\\+000, -2.02858E\\+006\\] N|line tangent: inclination=   55.685 deg")
   cabledyn_driver_test(driver.unsupported_feature_is_refused_by_name "${SHARED_DECKS}" 1
-    ARGS rigid6_buoy.dat ${RUN_DIR}/rigid6
-    STDERR "CableDyn_DeckDriver: deck line [0-9]+: BODIES is not supported yet|ended with exit code 1")
+    ARGS rod_moored_spar.dat ${RUN_DIR}/rods
+    STDERR "CableDyn_DeckDriver: deck line [0-9]+: RODS is not supported yet|ended with exit code 1")
   cabledyn_driver_test(driver.check_accepts_a_deck_needing_later_features "${SHARED_DECKS}" 0
-    ARGS check rigid6_buoy.dat
-    STDOUT "note: deck line [0-9]+: BODIES is not supported yet|is a valid deck")
+    ARGS check rod_moored_spar.dat
+    STDOUT "note: deck line [0-9]+: RODS is not supported yet|is a valid deck")
   # The Gulf of Mexico lazy-wave cable (1024 Hermite elements, about 3 s): the figures are
   # checked against OrcaFlex to 1 % in tests/unit/model/hermite_deck_test.cpp; here the driver's
   # route, files and console (regression guard: the printed digits of this build, which equal the

@@ -1,6 +1,6 @@
 // Unit: FAILURE rows through deck_to_spec and the model (docs/line_failure.md): the spec rows,
-// the reserve point ids and channels, the refusals by name (bodyScheme staggered, a vessel, the
-// original's Rigid6 line-break decks by their BODIES refusal) and the model's own errors.
+// the reserve point ids and channels, the refusals by name (bodyScheme staggered, a vessel), the
+// original's Rigid6 line-break decks converting with their free body, and the model's own errors.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -121,16 +121,15 @@ TEST(LineFailureDeck, StaggeredSchemeIsRefusedByName) {
   EXPECT_NO_THROW(deck_to_spec(deck::parse_deck(held, "failure.dat")));
 }
 
-TEST(LineFailureDeck, OriginalRigid6LineBreakDecksAreRefusedByTheirBodies) {
+TEST(LineFailureDeck, OriginalRigid6LineBreakDecksConvertWithTheirFreeBody) {
+  // They run since free Rigid6 bodies landed (tests/unit/model/rigid_body_deck_test.cpp).
   for (const char* name : {"als_volturnus_line_break_time.dat", "als_volturnus_line_break_tension.dat"}) {
     const std::filesystem::path path = std::filesystem::path(CABLEDYN_SHARED_DIR) / "cabledyn_decks/examples" / name;
     if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared decks not found: " << path;
-    try {
-      deck_to_spec(deck::read_deck(path));
-      FAIL() << name << " was accepted";
-    } catch (const deck::DeckError& error) {
-      EXPECT_NE(std::string(error.what()).find("BODIES is not supported yet"), std::string::npos) << error.what();
-    }
+    const ModelSpec spec = deck_to_spec(deck::read_deck(path));
+    ASSERT_EQ(spec.bodies.size(), 1u) << name;
+    EXPECT_TRUE(spec.bodies[0].free.has_value()) << name;
+    EXPECT_EQ(spec.failures.size(), 1u) << name;
   }
 }
 

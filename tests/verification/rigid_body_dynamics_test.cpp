@@ -9,8 +9,8 @@
 //    fifty periods), and the plain energy stays within that (omega dt)^2 / 4 band (no drift);
 //  * a torque-free spinning body with three different inertias conserves its angular momentum
 //    in global axes; the error is second order in dt;
-//  * a body heaving on a chain: positions and the fairlead tension converge at order 2
-//    (self-convergence of dt, dt/2, dt/4, dt/8).
+//  * a body heaving on a chain: its position and the fairlead tension history converge at
+//    order 2 (self-convergence of dt, dt/2, dt/4, dt/8).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -192,23 +192,31 @@ TEST(Rigid6Staggered, BodyOnAChainConvergesAtSecondOrderInPositionAndTension) {
       "ID NodeA NodeB Outputs\n(-) (-) (-) (-)\n1 1 2 -\n"
       "--------------------- SECTIONS ---------------------\n"
       "LineID LineType Length NumSegs\n(-) (-) (m) (-)\n1 chain 115.0 20\n";
-  const double t_end = 4.0;
+  const double t_end = 4.0, sample = 0.04;
+  // The position at t_end, and the fairlead tension history on the 0.04 s grid (its largest
+  // difference between runs: a single instant could sit near a zero of the error).
   std::vector<Eigen::Vector3d> positions;
-  std::vector<double> tensions;
+  std::vector<Eigen::VectorXd> tensions;
   for (const double dt : {0.04, 0.02, 0.01, 0.005}) {
     auto model = build(body_deck(b, dt, t_end, 1025.0, lines, points), "chain");
-    march(*model, dt, t_end);
+    const long per_sample = std::lround(sample / dt);
+    Eigen::VectorXd history(std::lround(t_end / sample));
+    for (Eigen::Index k = 0; k < history.size(); ++k) {
+      for (long s = 0; s < per_sample; ++s) model->advance(dt);
+      history[k] = model->lines()[0].end_force.head<3>().norm();
+    }
     positions.push_back(model->bodies()[0].motion.position);
-    tensions.push_back(model->lines()[0].end_force.head<3>().norm());
+    tensions.push_back(history);
   }
-  const double position_order = std::log2((positions[0] - positions[1]).norm() / (positions[1] - positions[2]).norm());
-  const double position_order_fine = std::log2((positions[1] - positions[2]).norm() / (positions[2] - positions[3]).norm());
-  const double tension_order = std::log2(std::abs(tensions[1] - tensions[2]) / std::abs(tensions[2] - tensions[3]));
-  std::printf("body on a chain: position differences %.3e %.3e %.3e m (orders %.3f %.3f); fairlead tension %.6e N, "
-              "order %.3f\n",
-              (positions[0] - positions[1]).norm(), (positions[1] - positions[2]).norm(),
-              (positions[2] - positions[3]).norm(), position_order, position_order_fine, tensions[3], tension_order);
-  EXPECT_NEAR(position_order_fine, 2.0, 0.25);
+  const auto position_difference = [&](int k) { return (positions[k] - positions[k + 1]).norm(); };
+  const auto tension_difference = [&](int k) { return (tensions[k] - tensions[k + 1]).lpNorm<Eigen::Infinity>(); };
+  const double position_order = std::log2(position_difference(1) / position_difference(2));
+  const double tension_order = std::log2(tension_difference(1) / tension_difference(2));
+  std::printf("body on a chain: position differences %.3e %.3e %.3e m (order %.3f); fairlead tension history "
+              "differences %.3e %.3e %.3e N (order %.3f)\n",
+              position_difference(0), position_difference(1), position_difference(2), position_order,
+              tension_difference(0), tension_difference(1), tension_difference(2), tension_order);
+  EXPECT_NEAR(position_order, 2.0, 0.25);
   EXPECT_NEAR(tension_order, 2.0, 0.3);
 }
 

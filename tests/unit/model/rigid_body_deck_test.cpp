@@ -161,7 +161,8 @@ constexpr const char* kFreeBody = "1 Rigid6 0 0 -3 0 0 0 2.0e5 240 4.0e6 1.0e8 1
 
 TEST(Rigid6Deck, DefaultMonolithicSchemeRunsStaggeredWithANote) {
   MessageSink messages;
-  Model model(deck_to_spec(read_small(small_deck(kFreeBody), "note")), &messages);
+  // bodyIC deck: a body on one line has a neutral sway-yaw mode its static solve refuses.
+  Model model(deck_to_spec(read_small(small_deck(kFreeBody) + "deck bodyIC\n", "note")), &messages);
   model.solve_statics();
   model.start_dynamics();
   model.advance(0.05);
@@ -178,7 +179,7 @@ void expect_refused(const deck::Deck& deck, const std::string& words) {
     FAIL() << "accepted: " << words;
   } catch (const deck::DeckError& error) {
     EXPECT_NE(std::string(error.what()).find(words), std::string::npos) << error.what();
-    EXPECT_NE(std::string(error.what()).find("deck.dat"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("deck line "), std::string::npos) << error.what();
   }
 }
 

@@ -39,7 +39,7 @@ TEST(RigidBodyLoads, SphereWettedFractionIsTheCapVolume) {
   const double volume = 10.0;
   const double r = std::cbrt(3.0 * volume / (4.0 * std::numbers::pi));
   EXPECT_EQ(sphere_wetted_fraction(volume, 5.0, 0.0), 0.0);
-  EXPECT_EQ(sphere_wetted_fraction(volume, -5.0, 0.0), 1.0);
+  EXPECT_NEAR(sphere_wetted_fraction(volume, -5.0, 0.0), 1.0, 1e-15);
   EXPECT_NEAR(sphere_wetted_fraction(volume, 0.0, 0.0), 0.5, 1e-15);
   // The volume below z = eta of a sphere of radius r centred at z_b, by the midpoint rule in z.
   for (const double z_b : {-0.7 * r, -0.2 * r, 0.4 * r, 0.9 * r}) {

@@ -252,7 +252,7 @@ void refuse_unbuilt_free_body_lines(const deck::Deck& deck, std::vector<deck::Di
     const int body = std::max(on_free_body(line.end_a), on_free_body(line.end_b));
     if (body == 0) continue;
     const std::string name = "LINE " + std::to_string(line.id) + " on the free Rigid6 BODY " + std::to_string(body);
-    if (all_sections_bending(deck, line) || any_section_bending(deck, line))
+    if (any_section_bending(deck, line))
       out.push_back(unsupported(line.line, "a finite-EI " + name + " (and any END CONNECTION on a free body, "
                                                                "which needs the monolithic body scheme)",
                                 kLaterPoints));

@@ -75,8 +75,8 @@ void cabledyn::capi::refuse_host_owned_features(const cabledyn::deck::Deck& deck
     if (body.kind != cabledyn::deck::BodyKind::kCoupled)
       throw InputError("deck line " + std::to_string(body.line),
                        "BODIES " + std::to_string(body.id) + " type \"" + body.type_as_written + "\"",
-                       "is not supported through the MoorDyn face (only Coupled/Vessel bodies: free and "
-                       "CoupledPinned bodies need rigid-body dynamics, which are not built)");
+                       "is not supported through the MoorDyn face (only Coupled/Vessel bodies: a free Rigid6 body "
+                       "runs in the standalone driver only, and CoupledPinned bodies are not built)");
   }
   if (options.vessel_motion.value || options.vessel_rao.value)
     throw InputError("deck line " + std::to_string(std::max(options.vessel_motion.line, options.vessel_rao.line)),

@@ -75,6 +75,16 @@ dynamics::EndMotion point_at(const dynamics::GeneralisedAlpha& s, const dynamics
 
 }  // namespace
 
+dynamics::EndMotions Model::system_line_ends(const LineRuntime& runtime, const std::vector<dynamics::EndMotion>& points,
+                                            double t) const {
+  dynamics::EndMotions ends;
+  const int free_a = free_of_point_[runtime.point_a], free_b = free_of_point_[runtime.point_b];
+  ends.a = free_a >= 0 ? points[free_a] : point_motion(runtime.point_a, t);
+  ends.b = free_b >= 0 ? points[free_b] : point_motion(runtime.point_b, t);
+  ends.end_a_element = control_element(runtime, t);
+  return ends;
+}
+
 object::PointLoad Model::free_point_load(int k, const Eigen::Vector3d& q, const Eigen::Vector3d& v, double t) const {
   const FreePoint& p = free_points_[k];
   const object::PointFluid point_fluid{spec_.environment.water_density, spec_.environment.gravity};
@@ -154,11 +164,7 @@ bool Model::system_attempt(const SystemState& start, double t, double dt, System
                          (!refreshed_any && junction_stats_.steps == 0);
     for (std::size_t j = 0; j < system_lines_.size(); ++j) {
       LineRuntime& runtime = *lines_[system_lines_[j]];
-      dynamics::EndMotions ends;
-      const int free_a = free_of_point_[runtime.point_a], free_b = free_of_point_[runtime.point_b];
-      ends.a = free_a >= 0 ? result.points[free_a] : point_motion(runtime.point_a, t + dt);
-      ends.b = free_b >= 0 ? result.points[free_b] : point_motion(runtime.point_b, t + dt);
-      ends.end_a_element = control_element(runtime, t + dt);
+      const dynamics::EndMotions ends = system_line_ends(runtime, result.points, t + dt);
       const dynamics::StepOutcome outcome = runtime.stepper->step(start.lines[j], t, dt, ends, result.lines[j]);
       last_iterations_ += outcome.iterations;
       if (!outcome.converged) return false;

@@ -71,11 +71,7 @@ bool Model::staggered_attempt(const SystemState& start, double t, double dt, Sys
   // The lines, each from its committed state, with the points' new motion at their ends.
   for (std::size_t j = 0; j < system_lines_.size(); ++j) {
     LineRuntime& runtime = *lines_[system_lines_[j]];
-    dynamics::EndMotions ends;
-    const int free_a = free_of_point_[runtime.point_a], free_b = free_of_point_[runtime.point_b];
-    ends.a = free_a >= 0 ? result.points[free_a] : point_motion(runtime.point_a, t + dt);
-    ends.b = free_b >= 0 ? result.points[free_b] : point_motion(runtime.point_b, t + dt);
-    ends.end_a_element = control_element(runtime, t + dt);
+    const dynamics::EndMotions ends = system_line_ends(runtime, result.points, t + dt);
     const dynamics::StepOutcome outcome = runtime.stepper->step(start.lines[j], t, dt, ends, result.lines[j]);
     last_iterations_ += outcome.iterations;
     last_max_iterations_ = std::max(last_max_iterations_, outcome.iterations);

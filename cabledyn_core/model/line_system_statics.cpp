@@ -146,6 +146,25 @@ class FreePointStatics final : public statics::PointSystem {
 
 }  // namespace
 
+void Model::commit_resolved_line(int l, const statics::LineEndStatics& trial, const std::string& moved) {
+  LineRuntime& runtime = *lines_[l];
+  runtime.committed.q = trial.q;
+  runtime.committed.v.setZero();
+  runtime.committed.a.setZero();
+  // Friction springs at rest on the nodes (a warm re-solve carries no friction force), or the
+  // cold solve's anchors when that solve produced the accepted shape.
+  const Eigen::VectorXd anchors = trial.cold ? trial.cold_result.friction_anchors : Eigen::VectorXd();
+  runtime.committed.friction_anchors = anchors;
+  runtime.trial.friction_anchors = anchors;
+  line_results_[l].static_positions = trial.q;
+  if (trial.cold) {
+    line_results_[l].static_seed = trial.cold_result.seed;
+    line_results_[l].static_stage = trial.cold_result.stage;
+  } else {
+    line_results_[l].static_stage.append(", re-solved for the ").append(moved);
+  }
+}
+
 void Model::solve_free_point_statics() {
   std::vector<FreePointStatics::Line> lines;
   for (const int l : system_lines_) {
@@ -173,26 +192,8 @@ void Model::solve_free_point_statics() {
   for (std::size_t k = 0; k < free_points_.size(); ++k) {
     free_points_[k].committed = {result.x.segment<3>(3 * k), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   }
-  for (std::size_t s = 0; s < system_lines_.size(); ++s) {
-    const int l = system_lines_[s];
-    LineRuntime& runtime = *lines_[l];
-    const FreePointStatics::Line& line = system.lines()[s];
-    runtime.committed.q = line.trial.q;
-    runtime.committed.v.setZero();
-    runtime.committed.a.setZero();
-    // Friction springs at rest on the nodes (a warm re-solve carries no friction force), or the
-    // cold solve's anchors when that solve produced the accepted shape.
-    const Eigen::VectorXd anchors = line.trial.cold ? line.trial.cold_result.friction_anchors : Eigen::VectorXd();
-    runtime.committed.friction_anchors = anchors;
-    runtime.trial.friction_anchors = anchors;
-    line_results_[l].static_positions = line.trial.q;
-    if (line.trial.cold) {
-      line_results_[l].static_seed = line.trial.cold_result.seed;
-      line_results_[l].static_stage = line.trial.cold_result.stage;
-    } else {
-      line_results_[l].static_stage += ", re-solved for the free points";
-    }
-  }
+  for (std::size_t s = 0; s < system_lines_.size(); ++s)
+    commit_resolved_line(system_lines_[s], system.lines()[s].trial, "free points");
   point_statics_ = {result.solver, result.iterations, result.residual_norm, result.force_scale,
                     result.difference_jacobian};
   if (messages_)

@@ -26,6 +26,10 @@
 #include "cabledyn_core/model/prescribed_motion.hpp"
 #include "cabledyn_core/statics/tension_line_statics.hpp"
 
+namespace cabledyn::statics {
+struct LineEndStatics;
+}
+
 namespace cabledyn::model {
 
 /// What the model exposes of one line after statics or a committed step.
@@ -320,6 +324,10 @@ class Model {
   dynamics::EndMotion point_motion(int point_index, double t) const;
   // The commanded End-A element of a line at t (not controlled: a default ElementLength).
   line::ElementLength control_element(const LineRuntime& line, double t) const;
+  // A system line's end motions at t: its free points' from `points` (free-point order), the
+  // held ends' prescribed motion, its commanded End-A element.
+  dynamics::EndMotions system_line_ends(const LineRuntime& line, const std::vector<dynamics::EndMotion>& points,
+                                        double t) const;
   void refresh_results();
   // model/coupled_loads.cpp: the load on the points in `points` (indices) about `reference`.
   CoupledLoad coupled_load_of(const std::vector<int>& points, const Eigen::Vector3d& reference, bool with_rotation);
@@ -334,6 +342,9 @@ class Model {
   line::EndDirections hermite_end_directions(const HermiteRuntime& runtime, double t) const;
   // model/line_system_statics.cpp
   void solve_free_point_statics();
+  // Commits line l's shape re-solved by a point or body equilibrium (at rest, with its friction
+  // anchors and its static report); `moved` names what moved its ends ("free points").
+  void commit_resolved_line(int l, const statics::LineEndStatics& trial, const std::string& moved);
   // model/line_system_dynamics.cpp
   void start_free_point_dynamics();
   // The external load on free point k at (q, v, t): the deck's fluid, or the host's.

@@ -178,19 +178,8 @@ void Model::solve_free_body_statics() {
     body.committed.position = system.position(result.x, static_cast<int>(s));
     body.committed.rotation = system.rotation(result.x, static_cast<int>(s));
   }
-  for (std::size_t s = 0; s < line_index.size(); ++s) {
-    const int l = line_index[s];
-    LineRuntime& runtime = *lines_[l];
-    const FreeBodyStatics::Line& line = system.lines()[s];
-    runtime.committed.q = line.trial.q;
-    runtime.committed.v.setZero();
-    runtime.committed.a.setZero();
-    const Eigen::VectorXd anchors = line.trial.cold ? line.trial.cold_result.friction_anchors : Eigen::VectorXd();
-    runtime.committed.friction_anchors = anchors;
-    runtime.trial.friction_anchors = anchors;
-    line_results_[l].static_positions = line.trial.q;
-    if (!line.trial.cold) line_results_[l].static_stage += ", re-solved for the free bodies";
-  }
+  for (std::size_t s = 0; s < line_index.size(); ++s)
+    commit_resolved_line(line_index[s], system.lines()[s].trial, "free bodies");
   if (messages_)
     messages_->info("free bodies at their static equilibrium by " + result.solver + " (" +
                     std::to_string(result.iterations) + " iterations, residual " + format_value(result.residual_norm) +

@@ -1,11 +1,13 @@
 #include "cabledyn_core/model/deck_to_spec.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <sstream>
 #include <variant>
 
 #include "cabledyn_core/deck/control_file.hpp"
 #include "cabledyn_core/deck/diagnostics.hpp"
+#include "cabledyn_core/deck/records.hpp"
 #include "cabledyn_core/env/bathymetry_file.hpp"
 #include "cabledyn_core/env/airy_wave.hpp"
 #include "cabledyn_core/env/sea_state.hpp"
@@ -168,13 +170,20 @@ bool any_section_bending(const deck::Deck& deck, const deck::Line& line) {
   return false;
 }
 
+// The Point3 body a Body<N> point belongs to, or null.
+const deck::Body* point3_body_of(const deck::Deck& deck, const deck::Point& point) {
+  if (point.kind != deck::PointKind::kBody) return nullptr;
+  const deck::Body* body = deck::find_body(deck, point.object_id);
+  return body && body->kind == deck::BodyKind::kPoint3 ? body : nullptr;
+}
+
 bool held_point(const deck::Deck& deck, int id) {
   const deck::Point* point = nullptr;
   for (const deck::Point& candidate : deck.points)
     if (candidate.id == id) point = &candidate;
   if (!point) return true;  // an unknown id is the validator's and the model's error
-  return point->kind == deck::PointKind::kFixed || point->kind == deck::PointKind::kCoupled ||
-         point->kind == deck::PointKind::kBody;
+  if (point->kind == deck::PointKind::kBody) return !point3_body_of(deck, *point);  // a Point3 buoy moves
+  return point->kind == deck::PointKind::kFixed || point->kind == deck::PointKind::kCoupled;
 }
 
 // What a deck with bending cables asks for that their route does not run yet.
@@ -191,10 +200,10 @@ void refuse_unbuilt_bending(const deck::Deck& deck, std::vector<deck::Diagnostic
       continue;
     }
     if (line.end_a.kind == deck::LineEnd::Kind::kPoint && !held_point(deck, line.end_a.id))
-      out.push_back(unsupported(line.line, "a finite-EI " + name + " with End A on a Free/Connect point",
+      out.push_back(unsupported(line.line, "a finite-EI " + name + " with End A on a Free/Connect point or a Point3 buoy",
                                 kLaterPoints));
     if (line.end_b.kind == deck::LineEnd::Kind::kPoint && !held_point(deck, line.end_b.id))
-      out.push_back(unsupported(line.line, "a finite-EI " + name + " with End B on a Free/Connect point",
+      out.push_back(unsupported(line.line, "a finite-EI " + name + " with End B on a Free/Connect point or a Point3 buoy",
                                 kLaterPoints));
   }
   if (!any) return;
@@ -263,7 +272,8 @@ void refuse_unbuilt_free_body_lines(const deck::Deck& deck, std::vector<deck::Di
   const auto on_free_point = [&](const deck::LineEnd& end) {
     for (const deck::Point& candidate : deck.points)
       if (candidate.id == end.id)
-        return candidate.kind == deck::PointKind::kFree || candidate.kind == deck::PointKind::kConnect;
+        return candidate.kind == deck::PointKind::kFree || candidate.kind == deck::PointKind::kConnect ||
+               point3_body_of(deck, candidate) != nullptr;
     return false;
   };
   for (const deck::Line& line : deck.lines) {
@@ -286,16 +296,34 @@ std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck) {
   std::vector<deck::Diagnostic> out;
   const auto first_line = [](const auto& rows) { return rows.empty() ? 0 : rows.front().line; };
   // Coupled/Vessel bodies are prescribed (held at their deck pose standalone), Rigid6 bodies
-  // are free (the staggered body scheme); Point3 bodies wait.
+  // are free (the staggered body scheme); a Point3 body is its one attachment point made a free
+  // point with the body's Mass/Vol/CdA/Ca (docs/points.md "Point3 buoys").
   for (const deck::Body& body : deck.bodies)
-    if (body.kind == deck::BodyKind::kPoint3)
-      out.push_back(unsupported(body.line, "BODIES Point3 (BODY " + std::to_string(body.id) + ")", kLaterPoints));
+    if (body.kind == deck::BodyKind::kPoint3 && body.c33 != 0.0)
+      out.push_back(refused(body.line, "BODIES Point3 BODY " + std::to_string(body.id) + " has C33 = " +
+                                           number(body.c33) +
+                                           " N/m: a Point3 buoy carries weight, buoyancy, drag and added mass, not "
+                                           "a heave restoring; set C33 to 0 (or make it a Rigid6 body)"));
   if (!deck.rods.empty()) out.push_back(unsupported(first_line(deck.rods), "RODS", kLaterPoints));
   for (const deck::ExternalLoad& load : deck.external_loads) {
     const deck::Body* body = deck::find_body(deck, load.body_id);
     if (body && body->kind != deck::BodyKind::kRigid6)
       out.push_back(refused(load.line, "EXTERNAL LOADS " + std::to_string(load.id) + " on " + load.object_as_written +
                                            ": external loads apply to free Rigid6 bodies only"));
+  }
+  // A Point3 body is a free point (no BodySpec), so its Body<N> channels would read "not
+  // defined": say what it is instead.
+  for (const deck::OutputChannel& channel : deck.outputs) {
+    const std::string& name = channel.name;
+    std::size_t end = 4;
+    while (end < name.size() && std::isdigit(static_cast<unsigned char>(name[end]))) ++end;
+    if (end == 4 || end > 12 || !deck::iequals(name.substr(0, 4), "body")) continue;
+    const int id = std::stoi(name.substr(4, end - 4));
+    const deck::Body* body = deck::find_body(deck, id);
+    if (body && body->kind == deck::BodyKind::kPoint3)
+      out.push_back(refused(channel.line, "OUTPUTS channel \"" + channel.name + "\": BODY " + std::to_string(id) +
+                                              " is a Point3 buoy, a free point; ask for the Point<P> channels of its "
+                                              "attachment point"));
   }
   refuse_unbuilt_free_body_lines(deck, out);
   // TURBINES run standalone (add_turbines); the coupled faces refuse them by name
@@ -319,7 +347,7 @@ std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck) {
     has_free_points = has_free_points || free;
     const deck::Body* body = point.kind == deck::PointKind::kBody ? deck::find_body(deck, point.object_id) : nullptr;
     const bool built_body = body && (body->kind == deck::BodyKind::kCoupled || body->kind == deck::BodyKind::kFixed ||
-                                     body->kind == deck::BodyKind::kRigid6);
+                                     body->kind == deck::BodyKind::kRigid6 || body->kind == deck::BodyKind::kPoint3);
     const bool turbine = point.kind == deck::PointKind::kTurbine && deck::find_turbine(deck, point.object_id);
     if (point.kind != deck::PointKind::kFixed && point.kind != deck::PointKind::kCoupled && !free && !built_body &&
         !turbine)
@@ -422,11 +450,17 @@ ModelSpec deck_to_spec(const deck::Deck& deck, std::vector<MotionSample> motion)
       out.kind = PointKind::kFree;
       out.params = {point.mass, point.volume, point.cda, point.ca};
     }
-    if (point.kind == deck::PointKind::kBody) {
+    out.position = vec(point.position);
+    if (const deck::Body* buoy = point3_body_of(deck, point)) {
+      // A Point3 buoy: a free point at the body's reference plus the point's offset (a Point3
+      // body has no attitude), with the body's properties.
+      out.kind = PointKind::kFree;
+      out.params = {buoy->mass, buoy->volume, buoy->cda, buoy->ca};
+      out.position = vec(buoy->position) + vec(point.position);
+    } else if (point.kind == deck::PointKind::kBody) {
       out.kind = PointKind::kBody;  // position: the offset in the body's frame
       out.body = point.object_id;
     }
-    out.position = vec(point.position);
     out.deck_line = point.line;
     spec.points.push_back(out);
   }

@@ -184,7 +184,8 @@ void expect_refused(const deck::Deck& deck, const std::string& words) {
 }
 
 TEST(Rigid6Deck, UnbuiltFreeBodyConstructsAreRefusedByName) {
-  expect_refused(read_small(small_deck("1 Point3 0 0 -3 0 0 0 2.0e5 240 0 0 0 10 0.5"), "point3"), "BODIES Point3");
+  expect_refused(read_small(small_deck("1 Point3 0 0 -3 0 0 0 2.0e5 240 5.0e3 0 0 10 0.5"), "point3"),
+                 "Point3 BODY 1 has C33");
   expect_refused(read_small(small_deck(kFreeBody, "cable"), "cable"), "finite-EI LINE 1 on the free Rigid6 BODY 1");
   const std::string loads =
       "--------------------- EXTERNAL LOADS ---------------------\n"

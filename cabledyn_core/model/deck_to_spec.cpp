@@ -218,9 +218,6 @@ void refuse_unbuilt_bending(const deck::Deck& deck, std::vector<deck::Diagnostic
       o.friction_mu_lateral.value.value_or(0.0) > 0.0)
     out.push_back(unsupported(std::max({o.friction_mu.line, o.friction_mu_axial.line, o.friction_mu_lateral.line}),
                               "seabed friction on a finite-EI line", kLaterBending));
-  if (o.adaptive_mesh.value)
-    out.push_back(unsupported(o.adaptive_mesh.line, "OPTION adaptive_mesh True (finite-EI mesh refinement)",
-                              kLaterBending));
 }
 
 dynamics::TensileSafety tensile_safety(deck::TensileSafety mode) {
@@ -519,6 +516,7 @@ ModelSpec deck_to_spec(const deck::Deck& deck, std::vector<MotionSample> motion)
   spec.hermite.max_strain = o.max_strain.value;
   spec.hermite.modified_newton = o.modified_newton.value;
   spec.hermite.sequenced_statics = o.cable_statics.value == deck::CableStatics::kSequenced;
+  spec.hermite.adaptive_mesh = o.adaptive_mesh.value;
   // A current from a WaterKin file reaches the statics too; the Hermite statics in a current
   // is not built (the option rows are refused by unsupported_features).
   if (spec.current && !spec.hermite_lines.empty())

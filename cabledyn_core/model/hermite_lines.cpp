@@ -140,6 +140,7 @@ void Model::solve_hermite_statics() {
   // tensile_safety True: the statics split a compressed state before rejecting it (step 4).
   settings.reject_compression = spec_.hermite.tensile_safety == dynamics::TensileSafety::kError;
   settings.tensile_strain_tolerance = spec_.hermite.tensile_strain_tolerance;
+  settings.adaptive_mesh = spec_.hermite.adaptive_mesh;
   for (std::size_t k = 0; k < hermite_.size(); ++k) {
     HermiteRuntime& runtime = *hermite_[k];
     const std::string name = cable_name(runtime.spec.id);

@@ -100,6 +100,7 @@ struct HermiteSettings {
   double tensile_strain_tolerance{2e-6};
   bool modified_newton{false};         ///< modified_newton
   bool sequenced_statics{false};       ///< cable_statics sequenced (mesh sequencing first)
+  bool adaptive_mesh{false};           ///< adaptive_mesh: a fragile static mesh split and polished
   /// maxStrain: a static state with an element-mean strain above it (a line too short for its
   /// span) is refused by name; 0 disables.
   double max_strain{0.5};

@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "cabledyn_core/base/errors.hpp"
+#include "cabledyn_core/statics/hermite_adaptive_mesh.hpp"
 #include "cabledyn_core/statics/hermite_mesh.hpp"
 #include "cabledyn_core/statics/hermite_static_route.hpp"
 
@@ -226,6 +227,51 @@ class RouteSolver {
     }
   }
 
+  /// adaptive_mesh True: the fragile elements split and the state polished again, pass after
+  /// pass, until the mesh is no longer fragile; at the cap (adaptive_passes, the element
+  /// budget, or a polish that fails) the last accepted state stays and a note says what is
+  /// still fragile.
+  HermiteCableStatics adaptive_refine(HermiteCableStatics solved) {
+    const int budget = settings_.split_element_budget_factor * line_.element_count();
+    const std::string base_route = solved.route;
+    for (int pass = 0;; ++pass) {
+      const line::HermiteLine& mesh = solved.line_or(line_);
+      const MeshFragility fragile = diagnose_mesh_fragility(mesh, solved.q);
+      if (!fragile.fragile()) return solved;
+      const std::vector<int> split = elements_of_fragile_sections(mesh, fragile);
+      std::string cap;
+      if (pass == settings_.adaptive_passes) cap = std::to_string(pass) + " refinement passes";
+      else if (mesh.element_count() + static_cast<int>(split.size()) > budget)
+        cap = "the element budget of " + std::to_string(budget);
+      std::unique_ptr<line::HermiteLine> finer;
+      RouteAttempt next;
+      if (cap.empty()) {
+        finer = line_on(line_, split_sections(mesh, split));
+        const Eigen::VectorXd start_state = prolong_state(mesh, solved.q, *finer);
+        RouteStart start;
+        start.state = &start_state;
+        next = attempt(*finer, "polish on the adaptively refined mesh", start);
+        if (!next.solution) cap = "a polish on " + elements_text(*finer) + " that did not converge";
+      }
+      if (!cap.empty()) {
+        solved.notes.push_back(line_.name() + ": adaptive_mesh stopped at " + cap + " with the mesh of " +
+                               elements_text(mesh) + " still fragile: " + std::to_string(fragile.turning_elements) +
+                               " element(s) turning by more than L0 kappa = " + format_value(kFragileTurn) +
+                               " (largest " + format_value(fragile.largest_turn) + "), " +
+                               std::to_string(fragile.contact_islands) + " seabed contact run(s) of fewer than " +
+                               std::to_string(kResolvedContactRun) + " nodes");
+        return solved;
+      }
+      const int passes = pass + 1;
+      const std::string route = base_route + ", adaptively refined (" + std::to_string(passes) +
+                                (passes == 1 ? " pass)" : " passes)");
+      std::vector<std::string> notes = std::move(solved.notes);
+      solved = finish(std::move(next), std::move(finer), route);
+      solved.notes.insert(solved.notes.begin(), notes.begin(), notes.end());
+      solved.adaptive_passes = passes;
+    }
+  }
+
   /// Rethrows the first route's error with the trail of the routes tried.
   [[noreturn]] void throw_failure() const {
     std::string trail;
@@ -350,6 +396,7 @@ HermiteCableStatics solve_hermite_cable_statics(const line::HermiteLine& line, c
   }
   if (!solved) solver.throw_failure();
   HermiteCableStatics out = std::move(*solved);
+  if (settings.adaptive_mesh) out = solver.adaptive_refine(std::move(out));
   if (settings.reject_compression) out = solver.split_compression(std::move(out));
   if (messages) {
     for (const std::string& note : out.notes) messages->warning(note);

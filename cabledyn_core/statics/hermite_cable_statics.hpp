@@ -11,7 +11,8 @@
 //   4. the physical-branch audit: stable (positive definite tangent), unfolded
 //      (L0 kappa <= 0.7), clear of self-contact; element-mean compression reported.
 // A route that fails on a deck mesh too coarse for the bending length is repeated on a refined
-// mesh (or one graded toward a restrained end); a compressed state is split before it is
+// mesh (or one graded toward a restrained end); with adaptive_mesh True a fragile state is split
+// and polished (statics/hermite_adaptive_mesh); a compressed state is split before it is
 // rejected (tensile_safety True); the fallback list (continuation in buoyancy for a
 // net-buoyant line, mesh sequencing) follows a failing route, and `sequenced` runs the mesh
 // sequencing first (statics/hermite_mesh, statics/hermite_static_route).
@@ -45,6 +46,11 @@ struct HermiteCableStaticsSettings {
   double tensile_strain_tolerance{2e-6};
   /// The elements a splitting may reach, as a multiple of the element count it starts from.
   int split_element_budget_factor{4};
+  /// adaptive_mesh True: a fragile state (statics/hermite_adaptive_mesh) has its fragile
+  /// elements split and is polished again, up to adaptive_passes passes and the element budget;
+  /// a mesh still fragile at that cap is reported (a note), not rejected.
+  bool adaptive_mesh{false};
+  int adaptive_passes{4};
   /// Verification hook: the continuation route (with its refinements) is treated as failed,
   /// so that the fallback list runs. Never set outside tests.
   bool skip_continuation_route_for_test{false};
@@ -67,6 +73,7 @@ struct HermiteCableStatics {
   std::vector<std::string> routes_failed;  ///< the routes tried before it and how each failed
   std::vector<std::string> notes;    ///< warnings of the accepted route (residual floor, ...)
   int split_passes{0};               ///< compression splitting passes (step 4)
+  int adaptive_passes{0};            ///< adaptive_mesh splitting passes that were polished
   Eigen::VectorXd q;                 ///< the equilibrium, 6 n (of line_or(line))
   Eigen::Vector3d end_a_force;       ///< force the line exerts on its End A support, N
   Eigen::Vector3d end_b_force;       ///< force the line exerts on its End B support, N

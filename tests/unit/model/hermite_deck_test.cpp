@@ -305,9 +305,7 @@ TEST(HermiteDeck, UnbuiltFiniteEiFeaturesAreRefusedByName) {
   EXPECT_NE(refusal(variant("friction", {{"none      frictionMu", "0.5 frictionMu"}}))
                 .find("seabed friction on a finite-EI line is not supported yet"),
             std::string::npos);
-  EXPECT_NE(refusal(variant("adaptive", {{"False     adaptive_mesh", "True adaptive_mesh"}}))
-                .find("OPTION adaptive_mesh True (finite-EI mesh refinement) is not supported yet"),
-            std::string::npos);
+  EXPECT_EQ(refusal(variant("adaptive", {{"False     adaptive_mesh", "True adaptive_mesh"}})), "(accepted)");
   const std::string end_connections =
       "--------------------- END CONNECTIONS ---------------------------------------\n"
       "LineID  End  Stiffness  EzX     EzY  EzZ\n"

@@ -76,7 +76,28 @@ class RouteSolver {
       return std::nullopt;
     }
     RouteAttempt main = attempt(line_, "continuation on the deck mesh", {});
-    if (main.solution) return finish(std::move(main), nullptr, "continuation on the deck mesh");
+    if (main.solution) {
+      // A restrained end whose boundary layer is shorter than its element also shows as a
+      // compression at that end (spec step 3): the mesh graded toward it, if that converges.
+      for (int end = 0; end < 2; ++end) {
+        const double layer = boundary_layer(line_, end);
+        const int element = end == 0 ? 0 : line_.element_count() - 1;
+        const double length = line_.elements()[element].params.unstretched_length;
+        double mean = 0.0;
+        if (!settings_.grade_compressed_restrained_end || !(layer < length) ||
+            !compressed_at(*main.solution, element, mean))
+          continue;
+        const std::string side = end == 0 ? "A" : "B";
+        trail_.push_back("continuation on the deck mesh (" + elements_text(line_) + "): compressed at End " + side +
+                         " (element-mean axial force " + format_value(mean) + " N), whose boundary layer " +
+                         format_value(layer) + " m is shorter than its " + format_value(length) + " m element");
+        auto graded = line_on(line_, graded_sections(line_.sections(), end, kGradedFirstElement * layer));
+        const std::string route = "continuation on a mesh graded toward End " + side;
+        RouteAttempt next = attempt(*graded, route, {});
+        if (next.solution) return finish(std::move(next), std::move(graded), route);
+      }
+      return finish(std::move(main), nullptr, "continuation on the deck mesh");
+    }
     const RouteFailure failure = main.failure;
     // A restrained end whose boundary layer is shorter than its element (a polish that does
     // not converge): the mesh graded toward that end.
@@ -303,6 +324,20 @@ class RouteSolver {
     out.route = std::move(route);
     out.routes_failed = trail_;
     return out;
+  }
+
+  // Whether the end element's own mean axial force is below the step-4 band
+  // -min(tensile_strain_tolerance EA, 1e-3 peak tension); mean gets it. The element's own,
+  // not the three-element mean of step 4: an end window has only two elements, and an end
+  // element under-resolving its boundary layer dips alone (-2.8 kN beside +7 kN neighbours on
+  // the lazy wave clamped at its anchor, docs/theory_hermite_cable.md).
+  bool compressed_at(const HermiteCableStatics& solved, int element, double& mean) const {
+    const std::vector<double>& force = solved.element_mean_axial_force;
+    const double peak = std::max(0.0, *std::max_element(force.begin(), force.end()));
+    const double band = std::min(settings_.tensile_strain_tolerance * line_.elements()[element].params.axial_stiffness,
+                                 kPeakTensionFraction * peak);
+    mean = force[static_cast<std::size_t>(element)];
+    return mean < -band;
   }
 
   // sqrt(EI/T) at an end, with T from the catenary seed's stretch there.

@@ -51,6 +51,10 @@ struct HermiteCableStaticsSettings {
   /// a mesh still fragile at that cap is reported (a note), not rejected.
   bool adaptive_mesh{false};
   int adaptive_passes{4};
+  /// Step 3: a deck-mesh state compressed at a rotationally restrained end whose boundary layer
+  /// is shorter than its element is solved again on the mesh graded toward that end. Switched
+  /// off only by tests, to measure the deck mesh alone.
+  bool grade_compressed_restrained_end{true};
   /// Verification hook: the continuation route (with its refinements) is treated as failed,
   /// so that the fallback list runs. Never set outside tests.
   bool skip_continuation_route_for_test{false};

@@ -117,6 +117,50 @@ TEST(HermiteMeshRoutes, GradedMeshTowardAClampMatchesAUniformlyFineMesh) {
   RecordProperty("graded_tension_error", std::to_string(tension_error));
 }
 
+TEST(HermiteMeshRoutes, CompressionAtAClampedEndGradesTheMeshTowardIt) {
+  // The anchor clamped (Rigid) 20 and 30 deg up from the seabed on 20 / 14 / 12 elements: the
+  // boundary layer sqrt(EI/T) = 3.71 m at End B is shorter than its 4.34 m element, and the
+  // deck mesh converges with that element in compression (spec step 3: "which shows as a
+  // polish that does not converge or a compression at that end"). The route is repeated on the
+  // mesh graded toward End B. Against the same clamp on 160 / 112 / 96 uniform elements (within
+  // 0.06 % of 736 elements): the clamp moment and FairTen, with the deck mesh alone (grading
+  // switched off) for comparison.
+  for (const double angle : {20.0, 30.0}) {
+    HermiteCableStaticsSettings settings;
+    settings.connections.b.kind = line::HermiteEndKind::kRigid;
+    settings.connections.b.direction =
+        Eigen::AngleAxisd(angle * std::numbers::pi / 180.0, Vector3d::UnitY()) * Vector3d::UnitX();
+    const line::HermiteLine base = test::gomex80_lazy_wave(20, 14, 12);
+    const HermiteCableStatics graded = solve(base, settings);
+    ASSERT_TRUE(graded.mesh);
+    EXPECT_EQ(graded.route, "continuation on a mesh graded toward End B");
+    ASSERT_FALSE(graded.routes_failed.empty());
+    EXPECT_EQ(graded.routes_failed.front().rfind("continuation on the deck mesh (46 elements): compressed at End B", 0),
+              0u)
+        << graded.routes_failed.front();
+    EXPECT_GT(graded.element_mean_axial_force.back(), 0.0);
+    settings.grade_compressed_restrained_end = false;
+    const HermiteCableStatics deck = solve(base, settings);
+    ASSERT_FALSE(deck.mesh);
+    EXPECT_LT(deck.element_mean_axial_force.back(), 0.0);
+    settings.grade_compressed_restrained_end = true;
+    const HermiteCableStatics fine = solve(test::gomex80_lazy_wave(160, 112, 96), settings);
+    ASSERT_FALSE(fine.mesh);
+    const double reference = fine.end_b_moment.norm();
+    const double graded_error = std::abs(graded.end_b_moment.norm() - reference) / reference;
+    const double deck_error = std::abs(deck.end_b_moment.norm() - reference) / reference;
+    const double tension_error = std::abs(graded.end_a_force.norm() - fine.end_a_force.norm()) / fine.end_a_force.norm();
+    std::cout << "anchor clamp " << angle << " deg: end element " << deck.element_mean_axial_force.back() << " N -> "
+              << graded.element_mean_axial_force.back() << " N; clamp moment " << deck.end_b_moment.norm() << " ("
+              << deck_error << ") -> " << graded.end_b_moment.norm() << " N m (" << graded_error << ") against "
+              << reference << " N m on 368 elements; FairTen " << graded.end_a_force.norm() << " against "
+              << fine.end_a_force.norm() << " N (" << tension_error << ")\n";
+    EXPECT_LT(graded_error, 0.3 * deck_error);
+    EXPECT_LT(graded_error, 5e-2);
+    EXPECT_LT(tension_error, 5e-4);
+  }
+}
+
 TEST(HermiteMeshRoutes, CompressedWindowOfACoarseMeshIsSplitAndRelieved) {
   // On 14 / 10 / 12 elements over a stiff seabed (kBot 1e6) the touchdown element of the
   // coarse mesh dips into compression between tensile neighbours (its three-element mean

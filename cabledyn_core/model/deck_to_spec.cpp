@@ -199,12 +199,17 @@ void refuse_unbuilt_bending(const deck::Deck& deck, std::vector<deck::Diagnostic
                                               "EI > 0)"));
       continue;
     }
-    if (line.end_a.kind == deck::LineEnd::Kind::kPoint && !held_point(deck, line.end_a.id))
-      out.push_back(unsupported(line.line, "a finite-EI " + name + " with End A on a Free/Connect point or a Point3 buoy",
-                                kLaterPoints));
-    if (line.end_b.kind == deck::LineEnd::Kind::kPoint && !held_point(deck, line.end_b.id))
-      out.push_back(unsupported(line.line, "a finite-EI " + name + " with End B on a Free/Connect point or a Point3 buoy",
-                                kLaterPoints));
+    // As in the original (its multibody march): a cable's End A is driven by a held point or
+    // an object and its End B is held, so neither end may sit on a point the lines move.
+    for (const bool end_b : {false, true}) {
+      const deck::LineEnd& end = end_b ? line.end_b : line.end_a;
+      if (end.kind == deck::LineEnd::Kind::kPoint && !held_point(deck, end.id))
+        out.push_back(refused(line.line, "a finite-EI " + name + " with End " + (end_b ? "B" : "A") + " on POINT " +
+                                             std::to_string(end.id) +
+                                             ", a Free/Connect point or a Point3 buoy, cannot be run: a bending "
+                                             "cable's ends are held points or objects (join it to an EI = 0 line at "
+                                             "a Fixed, Coupled or body point instead)"));
+    }
   }
   if (!any) return;
   const deck::Options& o = deck.options;

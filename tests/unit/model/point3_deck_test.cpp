@@ -130,7 +130,8 @@ TEST(Point3Deck, WhatAPoint3CannotCarryIsRefusedByName) {
                                                                    "\"Point1pz\"\n\"Body1Pz\"\nEND\n");
   EXPECT_NE(channel.find("\"Body1Pz\": BODY 1 is a Point3 buoy"), std::string::npos) << channel;
   const std::string bending = refusal("bending", point3_deck("0.0", "", 1.0e3));
-  EXPECT_NE(bending.find("on a Free/Connect point or a Point3 buoy"), std::string::npos) << bending;
+  EXPECT_NE(bending.find("End A on POINT 1, a Free/Connect point or a Point3 buoy, cannot be run"), std::string::npos)
+      << bending;
 }
 
 }  // namespace

@@ -258,10 +258,11 @@ line::TensionLineType solver_line_type(const deck::Deck& deck, const deck::LineT
   return solver_type;
 }
 
-// A free Rigid6 body steps with its EI = 0 lines held on its points; what it cannot carry yet is
-// refused by name: a finite-EI line on it (its end force would lag a step, and a clamped END
-// CONNECTION needs the monolithic body scheme, which is not built), and a line from it to a
-// Free/Connect point (the free-point junction does not see the body).
+// A free Rigid6 body steps with its EI = 0 lines held on its points and with finite-EI cables
+// pinned to it at End A (their End B held: spec "Mixed topologies"); what it cannot carry yet is
+// refused by name: a restrained END CONNECTION on it (it needs the monolithic body scheme, which
+// is not built), a cable whose End B is on it, and a line from it to a Free/Connect point (the
+// free-point junction does not see the body).
 void refuse_unbuilt_free_body_lines(const deck::Deck& deck, std::vector<deck::Diagnostic>& out) {
   const auto on_free_body = [&](const deck::LineEnd& end) {
     const deck::Point* point = nullptr;
@@ -283,11 +284,19 @@ void refuse_unbuilt_free_body_lines(const deck::Deck& deck, std::vector<deck::Di
     const int body = std::max(on_free_body(line.end_a), on_free_body(line.end_b));
     if (body == 0) continue;
     const std::string name = "LINE " + std::to_string(line.id) + " on the free Rigid6 BODY " + std::to_string(body);
-    if (any_section_bending(deck, line))
-      out.push_back(unsupported(line.line, "a finite-EI " + name + " (and any END CONNECTION on a free body, "
-                                                               "which needs the monolithic body scheme)",
-                                kLaterPoints));
-    else if (on_free_point(line.end_a) || on_free_point(line.end_b))
+    if (any_section_bending(deck, line)) {
+      if (on_free_body(line.end_b))
+        out.push_back(refused(line.line, "a finite-EI " + name + " at End B cannot be run: a cable's End A is driven "
+                                                                 "by its object and its End B is held (put the body at "
+                                                                 "NodeA)"));
+      for (const deck::EndConnection& row : deck.end_connections)
+        if (row.line_id == line.id && row.end == deck::LineEndSide::kA && on_free_body(line.end_a) &&
+            row.bending.kind != deck::BendingRestraint::Kind::kPinned)
+          out.push_back(unsupported(row.line, "a clamped or rotational-spring END CONNECTION of the finite-EI " + name +
+                                                  " (it needs the monolithic body scheme, which is not built; a "
+                                                  "pinned End A runs)",
+                                    kLaterPoints));
+    } else if (on_free_point(line.end_a) || on_free_point(line.end_b))
       out.push_back(unsupported(line.line, name + " to a Free/Connect point", kLaterPoints));
   }
 }

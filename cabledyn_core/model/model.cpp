@@ -216,8 +216,9 @@ void Model::solve_statics() {
       messages_->info(name + ": static equilibrium from the " + result.seed + " seed (" + result.stage +
                       ", " + std::to_string(result.iterations) + " iterations)");
   }
-  solve_hermite_statics();
+  // The bodies first: a cable pinned to one is solved with its bending at the bodies' pose.
   if (!free_bodies_.empty()) solve_free_body_statics();
+  solve_hermite_statics();
   if (!free_points_.empty() && !spec_.points_at_deck_position) solve_free_point_statics();
   refresh_results();
 }

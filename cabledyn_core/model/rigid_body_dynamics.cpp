@@ -64,13 +64,19 @@ void Model::build_free_bodies() {
     for (std::size_t k = 0; k < spec_.points.size(); ++k)
       if (body_of_point_[k] == static_cast<int>(b))
         free.length_scale = std::max(free.length_scale, spec_.points[k].position.norm());
-    for (const HermiteLineSpec& cable : spec_.hermite_lines)
-      for (const int end : {cable.end_a_point, cable.end_b_point}) {
-        const int index = point_index(end);
-        if (index >= 0 && body_of_point_[index] == static_cast<int>(b))
-          throw InputError("line " + std::to_string(cable.id), "end on " + free.name,
-                           "a finite-EI line on a free Rigid6 body is not supported yet in this build");
-      }
+    // A finite-EI cable on a free body: End A pinned to it (its End B held); a held End B on
+    // the body, or a restrained End A (the monolithic body scheme), is not run.
+    for (const HermiteLineSpec& cable : spec_.hermite_lines) {
+      const int a = point_index(cable.end_a_point), b_index = point_index(cable.end_b_point);
+      const std::string name = "line " + std::to_string(cable.id);
+      if (b_index >= 0 && body_of_point_[b_index] == static_cast<int>(b))
+        throw InputError(name, "End B on " + free.name,
+                         "a finite-EI cable's End B is held: only its End A may be on a free body");
+      if (a >= 0 && body_of_point_[a] == static_cast<int>(b) && cable.connections.a.restrained())
+        throw InputError(name, "End A on " + free.name,
+                         "a clamped or rotational-spring End A on a free body needs the monolithic body scheme, "
+                         "which is not built (a pinned End A runs)");
+    }
     free_body_of_body_[b] = static_cast<int>(free_bodies_.size());
     if (messages_ && !body.free->staggered_requested && free_bodies_.empty())
       messages_->warning(free.name + ": the monolithic body scheme is not built; the free bodies run on bodyScheme "
@@ -131,6 +137,26 @@ int Model::free_body_substeps(double dt) const {
                                   (tension / length) * (Eigen::Matrix3d::Identity() - t * t.transpose());
         const Eigen::Matrix<double, 3, 6> map = point_map(x - m.position);
         stiffness += map.transpose() * k * map;
+      }
+    }
+    for (std::size_t k = 0; k < hermite_.size(); ++k) {  // a pinned cable: the same directional spring
+      const HermiteRuntime& cable = *hermite_[k];
+      for (const bool end_b : {false, true}) {
+        const int here = end_b ? cable.point_b : cable.point_a;
+        if (body_of_point_[here] != body.body) continue;
+        const Eigen::Vector3d x = point_results_[here].motion.position;
+        const Eigen::Vector3d chord = point_results_[end_b ? cable.point_a : cable.point_b].motion.position - x;
+        const double length = chord.norm();
+        if (!(length > 0.0)) continue;
+        const Eigen::Vector3d t = chord / length;
+        double compliance = 0.0;
+        for (const line::HermiteSection& section : cable.spec.sections)
+          compliance += section.length / section.type.axial_stiffness;
+        const double tension = cable.end_force.segment<3>(end_b ? 3 : 0).norm();
+        const Eigen::Matrix3d k_end = (1.0 / compliance) * t * t.transpose() +
+                                      (tension / length) * (Eigen::Matrix3d::Identity() - t * t.transpose());
+        const Eigen::Matrix<double, 3, 6> map = point_map(x - m.position);
+        stiffness += map.transpose() * k_end * map;
       }
     }
     const object::BodyLoads loads = object::evaluate_body_loads(body.params, spec_.environment, pose_of(m), {});
@@ -199,6 +225,19 @@ void Model::correct_free_bodies(double t, double dt) {
         ends.push_back(end);
       }
     }
+    // A finite-EI cable pinned to the body: stepped with the predicted attachment motion, its
+    // end force at t + dt is a point load held through the iterations (spec "Mixed
+    // topologies": its end-node inertia is not implicit; pinned, so no moment).
+    Vector6 cable_load = Vector6::Zero();
+    for (const auto& cable : hermite_)
+      for (const bool end_b : {false, true}) {
+        const int here = end_b ? cable->point_b : cable->point_a;
+        if (body_of_point_[here] != body.body) continue;
+        const Eigen::Vector3d force = cable->trial_end_force.segment<3>(end_b ? 3 : 0);
+        const Eigen::Vector3d arm = point_motion(here, t_next).position - p.position;
+        cable_load.head<3>() += force;
+        cable_load.tail<3>() += arm.cross(force);
+      }
     const Matrix6 structural = object::body_mass_matrix(body.params, p.rotation);
     const env::FluidSample sample = fluid ? fluid->sample(p.position, t_next) : env::FluidSample{};
     // Newton on the end-of-step twist acceleration x = (a, alpha): G(x) = M x - F(x) = 0.
@@ -215,7 +254,7 @@ void Model::correct_free_bodies(double t, double dt) {
       const object::BodyLoads loads = object::evaluate_body_loads(body.params, spec_.environment, pose_of(next), sample);
       Matrix6 mass = structural;
       mass.topLeftCorner<3, 3>() += loads.added_mass * Eigen::Matrix3d::Identity();
-      Vector6 rhs = loads.load + object::body_velocity_terms(body.params, p.rotation, next.omega);
+      Vector6 rhs = loads.load + object::body_velocity_terms(body.params, p.rotation, next.omega) + cable_load;
       Matrix6 jacobian = mass - 0.5 * dt * loads.d_load_dv;
       for (const End& end : ends) {
         const object::CarriedPoint carried = object::carry(next, p.rotation.transpose() * end.arm);
@@ -290,6 +329,14 @@ void Model::start_free_body_dynamics() {
         rhs.tail<3>() += arm.cross(f0);
       }
     }
+    for (const auto& cable : hermite_)  // pinned cables: their end force (no end inertia)
+      for (const bool end_b : {false, true}) {
+        const int here = end_b ? cable->point_b : cable->point_a;
+        if (body_of_point_[here] != body.body) continue;
+        const Eigen::Vector3d force = cable->end_force.segment<3>(end_b ? 3 : 0);
+        rhs.head<3>() += force;
+        rhs.tail<3>() += (point_motion(here, time_).position - m.position).cross(force);
+      }
     const Vector6 x = matrix.fullPivLu().solve(rhs);
     if (!x.allFinite())
       throw ConvergenceError(body.name, "initial acceleration", "could not be solved: the body mass is singular");

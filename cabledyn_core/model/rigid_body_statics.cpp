@@ -9,7 +9,9 @@
 // statics/point_equilibrium drives it (trust region, acceptance, convergence below 1e-9 of the
 // largest weight or line force, stability) with a central-difference Jacobian of the whole
 // residual. A body's lines do not reach a Free/Connect point (refused by name), so the bodies
-// and the free points balance separately.
+// and the free points balance separately. A finite-EI cable pinned to a body enters with its
+// axial stiffness and weight only (spec): as the EI = 0 line of its sections; its own shape is
+// solved afterwards, with its bending stiffness, at the equilibrium pose (Model::solve_statics).
 #include <algorithm>
 #include <cmath>
 
@@ -17,6 +19,7 @@
 #include "cabledyn_core/math/rotation.hpp"
 #include "cabledyn_core/model/model_runtime.hpp"
 #include "cabledyn_core/statics/point_equilibrium.hpp"
+#include "cabledyn_core/statics/tension_line_statics.hpp"
 
 namespace cabledyn::model {
 namespace {
@@ -170,6 +173,28 @@ void Model::solve_free_body_statics() {
     line_index.push_back(static_cast<int>(l));
   }
   const env::FluidField* current = spec_.current ? &*spec_.current : nullptr;
+  std::vector<std::unique_ptr<line::TensionLine>> surrogates;
+  for (const auto& cable : hermite_) {
+    FreeBodyStatics::Line line;
+    line.body_a = statics_body(cable->point_a);
+    line.body_b = statics_body(cable->point_b);
+    if (line.body_a < 0 && line.body_b < 0) continue;
+    std::vector<line::LineSection> sections;
+    for (const line::HermiteSection& section : cable->spec.sections)
+      sections.push_back({section.type, section.length, section.segments});
+    const std::string name = "line " + std::to_string(cable->spec.id);
+    surrogates.push_back(std::make_unique<line::TensionLine>(name, sections, spec_.environment));
+    line.line = surrogates.back().get();
+    line.offset_a = spec_.points[cable->point_a].position;
+    line.offset_b = spec_.points[cable->point_b].position;
+    line.held_a = point_motion(cable->point_a, 0.0).position;
+    line.held_b = point_motion(cable->point_b, 0.0).position;
+    line.accepted = statics::solve_tension_line_statics(*line.line, line.held_a, line.held_b, current, {}, messages_).q;
+    if (messages_)
+      messages_->info(name + ": a finite-EI line enters the free-body statics with its axial stiffness and weight "
+                             "only; its bending shape is solved at the bodies' equilibrium");
+    lines.push_back(std::move(line));
+  }
   FreeBodyStatics system(std::move(lines), std::move(bodies), spec_.environment, current, messages_);
   const statics::PointEquilibriumResult result = statics::solve_point_equilibrium(system, x0, spec_.point_statics);
 
@@ -178,7 +203,7 @@ void Model::solve_free_body_statics() {
     body.committed.position = system.position(result.x, static_cast<int>(s));
     body.committed.rotation = system.rotation(result.x, static_cast<int>(s));
   }
-  for (std::size_t s = 0; s < line_index.size(); ++s)
+  for (std::size_t s = 0; s < line_index.size(); ++s)  // the surrogates come after them
     commit_resolved_line(line_index[s], system.lines()[s].trial, "free bodies");
   if (messages_)
     messages_->info("free bodies at their static equilibrium by " + result.solver + " (" +

@@ -186,7 +186,8 @@ void expect_refused(const deck::Deck& deck, const std::string& words) {
 TEST(Rigid6Deck, UnbuiltFreeBodyConstructsAreRefusedByName) {
   expect_refused(read_small(small_deck("1 Point3 0 0 -3 0 0 0 2.0e5 240 5.0e3 0 0 10 0.5"), "point3"),
                  "Point3 BODY 1 has C33");
-  expect_refused(read_small(small_deck(kFreeBody, "cable"), "cable"), "finite-EI LINE 1 on the free Rigid6 BODY 1");
+  // A pinned finite-EI cable on a free body runs (tests/verification/rigid_body_cable_test.cpp).
+  EXPECT_NO_THROW(deck_to_spec(read_small(small_deck(kFreeBody, "cable"), "cable")));
   const std::string loads =
       "--------------------- EXTERNAL LOADS ---------------------\n"
       "ID Object CSys Force Blin Bquad\n(-) (-) (-) (N) (N-s/m) (N-s2/m2)\n"

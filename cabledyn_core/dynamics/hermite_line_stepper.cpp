@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "cabledyn_core/base/errors.hpp"
+#include "cabledyn_core/line/hermite_friction.hpp"
 
 namespace cabledyn::dynamics {
 namespace {
@@ -190,7 +191,11 @@ void HermiteLineStepper::initialize(HermiteLineState& state, const EndMotions& e
     state.a.segment<3>(slot) = 2.0 * rate * d.rate + s * d.acceleration;
   }
   load_options_.time = t;
+  if (line_.has_friction() && state.friction_anchors.size() != 2 * line_.node_count())
+    line::hermite_rest_anchors(line_, state.q, state.friction_anchors);
+  load_options_.friction_anchors = line_.has_friction() ? &state.friction_anchors : nullptr;
   line_.evaluate_dynamic(state.q, state.v, load_options_, state.force, nullptr, dofs_, {});
+  load_options_.friction_anchors = nullptr;
   begin_step(state, t);
   // M_ff a_f = -(r_f + M_fp a_p): the free accelerations balance the forces at t.
   mixed_a_ = state.a;
@@ -402,6 +407,24 @@ StepOutcome HermiteLineStepper::step(const HermiteLineState& committed, double t
                                      const line::EndDirections* directions_next) {
   require_positive(dt, line_.name(), "time step");
   use_directions(directions_next);
+  // The friction springs hold the committed anchors through the step; the converged state maps
+  // them (line/hermite_friction), so a rejected step leaves them as they were.
+  const bool friction = line_.has_friction();
+  if (friction && committed.friction_anchors.size() != 2 * line_.node_count())
+    throw InputError(line_.name(), "friction anchors", "must number 2 per node",
+                     std::to_string(committed.friction_anchors.size()));
+  load_options_.friction_anchors = friction ? &committed.friction_anchors : nullptr;
+  const StepOutcome outcome = solve_step(committed, t, dt, ends_next, next);
+  load_options_.friction_anchors = nullptr;
+  if (friction && outcome.converged) {
+    next.friction_anchors = committed.friction_anchors;
+    line::return_map_hermite_friction(line_, next.q, next.v, next.friction_anchors);
+  }
+  return outcome;
+}
+
+StepOutcome HermiteLineStepper::solve_step(const HermiteLineState& committed, double t, double dt,
+                                           const EndMotions& ends_next, HermiteLineState& next) {
   if (!holding_interval_mass_) begin_step(committed, t);
   // The constant-acceleration predictor when the committed acceleration balances the committed
   // force over the translational free DOFs, ||M a_n + r_n|| <= 1/2 ||M a_n|| (force blend only).

@@ -26,9 +26,12 @@
 namespace cabledyn::dynamics {
 
 /// The committed state of a bending cable: q, v, a (6 n each) and the converged force
-/// r_n = f_int - f_ext at that state, which the force blend reuses in the next step.
+/// r_n = f_int - f_ext at that state, which the force blend reuses in the next step; on a
+/// line with seabed friction the anchors of its friction springs (2 n, x and y per node;
+/// line/hermite_friction), empty otherwise.
 struct HermiteLineState {
   Eigen::VectorXd q, v, a, force;
+  Eigen::VectorXd friction_anchors;
 };
 
 /// tensile_safety: off, warn (commit and report the worst event) or error (reject the step).
@@ -86,7 +89,8 @@ class HermiteLineStepper {
                      HermiteStepperSettings settings, const env::FluidField* fluid = nullptr);
 
   /// Sets the end nodes to the prescribed motion, evaluates the force and solves the initial
-  /// acceleration M_ff a_f = -(r_f + M_fp a_p) at time t.
+  /// acceleration M_ff a_f = -(r_f + M_fp a_p) at time t. On a line with friction, anchors of
+  /// the wrong size (none yet) start at rest on the nodes of state.q.
   /// directions: the restrained ends' reference directions at t (null: the settings' constant
   /// ones). A Rigid end's tangent is put on its ray.
   void initialize(HermiteLineState& state, const EndMotions& ends, double t,
@@ -100,7 +104,8 @@ class HermiteLineStepper {
   }
 
   /// One attempt at t -> t + dt with the ends at their t + dt motion. Writes the last iterate
-  /// into next. No allocation.
+  /// into next, and on convergence next's friction anchors return-mapped from committed's
+  /// (spec "Seabed contact"). No allocation.
   StepOutcome step(const HermiteLineState& committed, double t, double dt,
                    const EndMotions& ends_next, HermiteLineState& next,
                    const line::EndDirections* directions_next = nullptr);
@@ -150,6 +155,8 @@ class HermiteLineStepper {
   void place_rigid_tangents(HermiteLineState& state, const HermiteLineState& committed, double dt,
                             bool predictor, double a_weight) const;
   bool needs_subdivision(const HermiteLineState& from, const HermiteLineState& to) const;
+  StepOutcome solve_step(const HermiteLineState& committed, double t, double dt, const EndMotions& ends_next,
+                         HermiteLineState& next);
   StepOutcome attempt(const HermiteLineState& committed, double t, double dt,
                       const EndMotions& ends_next, bool constant_acceleration, HermiteLineState& next,
                       bool start_on_previous_factor);

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "cabledyn_core/base/errors.hpp"
+#include "cabledyn_core/line/hermite_friction.hpp"
 #include "cabledyn_core/load/seabed_contact.hpp"
 #include "cabledyn_core/math/gauss_legendre.hpp"
 
@@ -233,11 +234,15 @@ void HermiteLine::evaluate_dynamic(const Eigen::VectorXd& q, const Eigen::Vector
           v.segment<3>(6 * i));
       if (!contact.active) continue;
       force.segment<3>(6 * i) -= contact.force;
-      if (tangent) {
-        const Eigen::Matrix3d contact_block =
-            -(weights.stiffness * contact.d_force_dq + weights.damping * contact.d_force_dv);
-        dof_map.add_position_block(*tangent, contact_block, i);
+      Eigen::Matrix3d contact_block =
+          -(weights.stiffness * contact.d_force_dq + weights.damping * contact.d_force_dv);
+      if (options.friction_anchors && has_friction()) {
+        const HermiteNodeFriction friction = hermite_node_friction(
+            *this, q, i, options.load_factor * contact_k_[i], contact, options.friction_anchors->segment<2>(2 * i));
+        force.segment<2>(6 * i) -= friction.force;
+        contact_block.topRows<2>() -= weights.stiffness * friction.d_force_dq + weights.damping * friction.d_force_dv;
       }
+      if (tangent) dof_map.add_position_block(*tangent, contact_block, i);
     }
   }
   dof_map.add_springs(q, weights.stiffness, force, tangent);

@@ -77,6 +77,10 @@ struct HermiteStaticOptions {
   /// waterline z = 0. Scaled by load_factor with the weight. Off: the submerged weight acts on
   /// the whole line (a beam problem, or a line known to be submerged).
   bool buoyancy_recovery{false};
+  /// The committed anchors (2 n) of the dynamics' seabed friction springs (line/hermite_friction;
+  /// spec "Seabed contact"); null: no friction (the statics without a current). Read by
+  /// evaluate_dynamic only.
+  const Eigen::VectorXd* friction_anchors{nullptr};
 };
 
 class HermiteLine {
@@ -96,6 +100,11 @@ class HermiteLine {
   const std::vector<HermiteSection>& sections() const noexcept { return sections_; }
   HermiteQuadrature quadrature() const noexcept { return quadrature_; }
   double unstretched_length() const noexcept { return total_length_; }
+  /// Each node's normal contact stiffness (N/m) and damping (N s/m); zero without a seabed.
+  const std::vector<double>& node_contact_stiffness() const noexcept { return contact_k_; }
+  const std::vector<double>& node_contact_damping() const noexcept { return contact_c_; }
+  /// True if the environment gives the line seabed friction (line/hermite_friction).
+  bool has_friction() const noexcept { return environment_.friction.active() && environment_.has_seabed(); }
   /// Unstretched arc length of each node from End A.
   const std::vector<double>& node_arc_length() const noexcept { return node_arc_length_; }
 
@@ -125,7 +134,8 @@ class HermiteLine {
   /// damping forces, the consistent submerged self-weight (with options.buoyancy_recovery,
   /// less the buoyancy of the part above the surface), the drag and fluid inertia of the
   /// submerged Gauss points when options.fluid is given, the seabed contact with its damping
-  /// on the nodal positions, and the prescribed nodal loads. Optionally the tangent weights.stiffness K_q + weights.damping K_v through
+  /// and, with options.friction_anchors, the stick-slip friction on the nodal positions
+  /// (line/hermite_friction), and the prescribed nodal loads. Optionally the tangent weights.stiffness K_q + weights.damping K_v through
   /// dof_map (tangent is not zeroed: the caller adds its mass term first). element_axial_force,
   /// if not empty, gets each element's mean axial force including damping (N).
   void evaluate_dynamic(const Eigen::VectorXd& q, const Eigen::VectorXd& v,

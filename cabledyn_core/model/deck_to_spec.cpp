@@ -205,10 +205,13 @@ void refuse_unbuilt_bending(const deck::Deck& deck, std::vector<deck::Diagnostic
   if (o.currents.value != 0)
     out.push_back(unsupported(o.currents.line, "the static equilibrium of a finite-EI line in a current (Currents 1)",
                               kLaterBending));
-  if (o.friction_mu.value > 0.0 || o.friction_mu_axial.value.value_or(0.0) > 0.0 ||
-      o.friction_mu_lateral.value.value_or(0.0) > 0.0)
+  // Friction runs in the dynamics (springs at rest on the still-water statics); in a current
+  // the statics would need the capped springs from the laid shape, which are not built.
+  const bool in_current = o.current.value.kind != deck::CurrentSpec::Kind::kNone || o.currents.value != 0;
+  if (in_current && (o.friction_mu.value > 0.0 || o.friction_mu_axial.value.value_or(0.0) > 0.0 ||
+                     o.friction_mu_lateral.value.value_or(0.0) > 0.0))
     out.push_back(unsupported(std::max({o.friction_mu.line, o.friction_mu_axial.line, o.friction_mu_lateral.line}),
-                              "seabed friction on a finite-EI line", kLaterBending));
+                              "seabed friction on a finite-EI line in a current", kLaterBending));
   if (o.adaptive_mesh.value)
     out.push_back(unsupported(o.adaptive_mesh.line, "OPTION adaptive_mesh True (finite-EI mesh refinement)",
                               kLaterBending));

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "cabledyn_core/base/errors.hpp"
+#include "cabledyn_core/line/hermite_friction.hpp"
 #include "cabledyn_core/model/model.hpp"
 #include "cabledyn_core/model/model_runtime.hpp"
 #include "cabledyn_core/statics/hermite_cable_statics.hpp"
@@ -112,6 +113,10 @@ void Model::build_hermite_lines() {
                          std::to_string(spec_.points[end].id));
     runtime->line = std::make_unique<line::HermiteLine>(name, cable.sections, spec_.environment,
                                                         spec_.hermite.quadrature);
+    // The friction springs start at rest on the still-water statics; in a current they would
+    // need the statics' capped springs from the laid shape (not built for finite-EI lines).
+    if (runtime->line->has_friction() && spec_.current)
+      throw InputError(name, "seabed friction", "on a finite-EI line in a current is not supported yet");
     // The connections with their directions at t = 0 in global axes (a turning end passes its
     // directions at every step).
     runtime->scheme = scheme;
@@ -194,6 +199,11 @@ void Model::solve_hermite_statics() {
     runtime.committed.v.setZero();
     runtime.committed.a.setZero();
     runtime.committed.force.setZero();
+    // Without a current the friction springs start at rest on the static nodes (spec "Seabed
+    // contact"); a deck current on a finite-EI line is refused (model/deck_to_spec.cpp).
+    runtime.committed.friction_anchors.resize(0);
+    if (runtime.line->has_friction())
+      line::hermite_rest_anchors(*runtime.line, result.q, runtime.committed.friction_anchors);
     runtime.end_force << result.end_a_force, result.end_b_force;
     runtime.end_moment << result.end_a_moment, result.end_b_moment;
     runtime.dynamic = false;
@@ -231,6 +241,7 @@ void Model::step_hermite_lines(double t, double dt) {
     runtime->trial.v = runtime->committed.v;
     runtime->trial.a = runtime->committed.a;
     runtime->trial.force = runtime->committed.force;
+    runtime->trial.friction_anchors = runtime->committed.friction_anchors;
     const dynamics::EndMotions start{point_motion(runtime->point_a, t), point_motion(runtime->point_b, t)};
     const dynamics::EndMotions next{point_motion(runtime->point_a, t + dt), point_motion(runtime->point_b, t + dt)};
     const line::EndDirections directions_start = hermite_end_directions(*runtime, t);

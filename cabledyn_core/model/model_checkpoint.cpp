@@ -270,12 +270,20 @@ namespace {
 constexpr int kFluidSampleValues = 7;  // velocity, acceleration, waterline z
 constexpr int kHermiteEndValues = 12;  // end force [A; B], connection moment [A; B]
 
+// A bending cable with seabed friction carries its friction anchors (2 per node) after its
+// state: the part exists only for such a cable (friction on finite-EI lines came after format
+// 6, and no earlier library ran one, so every older record of a model still reads as before).
+std::size_t hermite_anchor_count(const HermiteLineResult& cable) {
+  return cable.line->has_friction() ? 2 * static_cast<std::size_t>(cable.line->node_count()) : 0;
+}
+
 // The part format 3 adds after the junction part: the bending cables, then the host's point
 // fluid. Format 2 records end with the junction part.
 std::size_t extension_size(const Model& model) {
   std::size_t size = 4;
   for (const HermiteLineResult& cable : model.hermite_lines())
-    size += 4 + 8 * (4 * static_cast<std::size_t>(cable.line->dof_count()) + kHermiteEndValues);
+    size += 4 + 8 * (4 * static_cast<std::size_t>(cable.line->dof_count()) + kHermiteEndValues +
+                     hermite_anchor_count(cable));
   return size + 8 + 8 * kFluidSampleValues * model.points().size();
 }
 
@@ -398,6 +406,9 @@ void write_extension(const Model& model, std::vector<std::uint8_t>& out) {
     put_u32(static_cast<std::uint32_t>(memory.state.q.size()), out);
     for (const Eigen::VectorXd* v : {&memory.state.q, &memory.state.v, &memory.state.a, &memory.state.force})
       for (Eigen::Index i = 0; i < v->size(); ++i) put_f64((*v)[i], out);
+    const std::size_t anchors = hermite_anchor_count(model.hermite_lines()[k]);
+    for (std::size_t i = 0; i < anchors; ++i)
+      put_f64(i < static_cast<std::size_t>(memory.state.friction_anchors.size()) ? memory.state.friction_anchors[i] : 0.0, out);
     for (int i = 0; i < 6; ++i) put_f64(memory.end_force[i], out);
     for (int i = 0; i < 6; ++i) put_f64(memory.end_moment[i], out);
   }
@@ -439,6 +450,12 @@ Extension read_extension(const Model& model, std::span<const std::uint8_t> recor
         throw InputError(kObject, "state of bending cable " + std::to_string(model.hermite_lines()[k].id),
                          "is not finite");
     }
+    const std::size_t anchors = hermite_anchor_count(model.hermite_lines()[k]);
+    memory.state.friction_anchors.resize(static_cast<Eigen::Index>(anchors));
+    for (std::size_t i = 0; i < anchors; ++i, offset += 8) memory.state.friction_anchors[i] = get_f64(record.data() + offset);
+    if (!memory.state.friction_anchors.allFinite())
+      throw InputError(kObject, "friction anchors of bending cable " + std::to_string(model.hermite_lines()[k].id),
+                       "are not finite");
     for (int i = 0; i < 6; ++i, offset += 8) memory.end_force[i] = get_f64(record.data() + offset);
     for (int i = 0; i < 6; ++i, offset += 8) memory.end_moment[i] = get_f64(record.data() + offset);
     out.cables.push_back(std::move(memory));

@@ -5,7 +5,8 @@
 // checkpoint"): the model time, the committed motion of every point, each line's
 // TensionLineState (dynamics/line_state_io, friction anchors included) and the junction
 // scheme's state of the Free/Connect points (Model::JunctionMemory), which FAILURE rows
-// fired (their reserve points are free points), each bending cable's state, the host's
+// fired (their reserve points are free points), each bending cable's state (its friction
+// anchors included), the host's
 // point fluid fields and the held samples of a host-sampled node fluid.
 //
 // Record layout (format version 6), every field little-endian whatever the host:
@@ -40,8 +41,9 @@
 //                 major) and the dt it was formed at
 //   then          (format 3) number of bending cables H, uint32; per cable its DOF count D,
 //                 uint32, then 4 D binary64 (q, v, a and the converged force r of its
-//                 HermiteLineState) and 12 binary64 (end force on A, B; connection moment on
-//                 A, B: Model::HermiteMemory)
+//                 HermiteLineState), then, only for a cable with seabed friction, D / 3
+//                 binary64 (its friction anchors, x and y per node), and 12 binary64 (end
+//                 force on A, B; connection moment on A, B: Model::HermiteMemory)
 //   then          (format 3) the host's point fluid (Model::HostPointFluid): its density,
 //                 binary64, and P x 7 binary64 (velocity, acceleration, waterline z per point)
 //   then          (format 4) the host-sampled node fluid (Model::host_fluid), H sampling
@@ -52,6 +54,9 @@
 //                 points, and the other way round
 //   last 8 bytes  FNV-1a 64 checksum of every byte before it, uint64
 //
+// The friction anchors of a bending cable are in format 6 without a version of their own: no
+// library before them ran a finite-EI line with friction (its deck was refused), so every
+// record an older library wrote has none and reads unchanged.
 // Format 5 is format 6 without the free-body part (restored only into a model without free
 // bodies). Format 4 is format 5 without the host-detachment and host-EA parts (none; the deck's EA), format 3 also without
 // the host-fluid part, format 2 also without the two last parts; all are still restored (format

@@ -302,9 +302,8 @@ TEST(HermiteDeck, UnbuiltFiniteEiFeaturesAreRefusedByName) {
   EXPECT_NE(refusal(variant("current", {{"none      current", "uniform 0.5 0 0 current"}}))
                 .find("the static equilibrium of a finite-EI line in a current (OPTION current) is not supported yet"),
             std::string::npos);
-  EXPECT_NE(refusal(variant("friction", {{"none      frictionMu", "0.5 frictionMu"}}))
-                .find("seabed friction on a finite-EI line is not supported yet"),
-            std::string::npos);
+  // Seabed friction runs (tests/unit/model/hermite_friction_deck_test.cpp); in a current it is refused.
+  EXPECT_EQ(refusal(variant("friction", {{"none      frictionMu", "0.5 frictionMu"}})), "(accepted)");
   EXPECT_NE(refusal(variant("adaptive", {{"False     adaptive_mesh", "True adaptive_mesh"}}))
                 .find("OPTION adaptive_mesh True (finite-EI mesh refinement) is not supported yet"),
             std::string::npos);

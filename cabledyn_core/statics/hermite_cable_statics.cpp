@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "cabledyn_core/base/errors.hpp"
+#include "cabledyn_core/statics/hermite_adaptive_mesh.hpp"
 #include "cabledyn_core/statics/hermite_mesh.hpp"
 #include "cabledyn_core/statics/hermite_static_route.hpp"
 
@@ -75,7 +76,28 @@ class RouteSolver {
       return std::nullopt;
     }
     RouteAttempt main = attempt(line_, "continuation on the deck mesh", {});
-    if (main.solution) return finish(std::move(main), nullptr, "continuation on the deck mesh");
+    if (main.solution) {
+      // A restrained end whose boundary layer is shorter than its element also shows as a
+      // compression at that end (spec step 3): the mesh graded toward it, if that converges.
+      for (int end = 0; end < 2; ++end) {
+        const double layer = boundary_layer(line_, end);
+        const int element = end == 0 ? 0 : line_.element_count() - 1;
+        const double length = line_.elements()[element].params.unstretched_length;
+        double mean = 0.0;
+        if (!settings_.grade_compressed_restrained_end || !(layer < length) ||
+            !compressed_at(*main.solution, element, mean))
+          continue;
+        const std::string side = end == 0 ? "A" : "B";
+        trail_.push_back("continuation on the deck mesh (" + elements_text(line_) + "): compressed at End " + side +
+                         " (element-mean axial force " + format_value(mean) + " N), whose boundary layer " +
+                         format_value(layer) + " m is shorter than its " + format_value(length) + " m element");
+        auto graded = line_on(line_, graded_sections(line_.sections(), end, kGradedFirstElement * layer));
+        const std::string route = "continuation on a mesh graded toward End " + side;
+        RouteAttempt next = attempt(*graded, route, {});
+        if (next.solution) return finish(std::move(next), std::move(graded), route);
+      }
+      return finish(std::move(main), nullptr, "continuation on the deck mesh");
+    }
     const RouteFailure failure = main.failure;
     // A restrained end whose boundary layer is shorter than its element (a polish that does
     // not converge): the mesh graded toward that end.
@@ -226,6 +248,51 @@ class RouteSolver {
     }
   }
 
+  /// adaptive_mesh True: the fragile elements split and the state polished again, pass after
+  /// pass, until the mesh is no longer fragile; at the cap (adaptive_passes, the element
+  /// budget, or a polish that fails) the last accepted state stays and a note says what is
+  /// still fragile.
+  HermiteCableStatics adaptive_refine(HermiteCableStatics solved) {
+    const int budget = settings_.split_element_budget_factor * line_.element_count();
+    const std::string base_route = solved.route;
+    for (int pass = 0;; ++pass) {
+      const line::HermiteLine& mesh = solved.line_or(line_);
+      const MeshFragility fragile = diagnose_mesh_fragility(mesh, solved.q);
+      if (!fragile.fragile()) return solved;
+      const std::vector<int> split = elements_of_fragile_sections(mesh, fragile);
+      std::string cap;
+      if (pass == settings_.adaptive_passes) cap = std::to_string(pass) + " refinement passes";
+      else if (mesh.element_count() + static_cast<int>(split.size()) > budget)
+        cap = "the element budget of " + std::to_string(budget);
+      std::unique_ptr<line::HermiteLine> finer;
+      RouteAttempt next;
+      if (cap.empty()) {
+        finer = line_on(line_, split_sections(mesh, split));
+        const Eigen::VectorXd start_state = prolong_state(mesh, solved.q, *finer);
+        RouteStart start;
+        start.state = &start_state;
+        next = attempt(*finer, "polish on the adaptively refined mesh", start);
+        if (!next.solution) cap = "a polish on " + elements_text(*finer) + " that did not converge";
+      }
+      if (!cap.empty()) {
+        solved.notes.push_back(line_.name() + ": adaptive_mesh stopped at " + cap + " with the mesh of " +
+                               elements_text(mesh) + " still fragile: " + std::to_string(fragile.turning_elements) +
+                               " element(s) turning by more than L0 kappa = " + format_value(kFragileTurn) +
+                               " (largest " + format_value(fragile.largest_turn) + "), " +
+                               std::to_string(fragile.contact_islands) + " seabed contact run(s) of fewer than " +
+                               std::to_string(kResolvedContactRun) + " nodes");
+        return solved;
+      }
+      const int passes = pass + 1;
+      const std::string route = base_route + ", adaptively refined (" + std::to_string(passes) +
+                                (passes == 1 ? " pass)" : " passes)");
+      std::vector<std::string> notes = std::move(solved.notes);
+      solved = finish(std::move(next), std::move(finer), route);
+      solved.notes.insert(solved.notes.begin(), notes.begin(), notes.end());
+      solved.adaptive_passes = passes;
+    }
+  }
+
   /// Rethrows the first route's error with the trail of the routes tried.
   [[noreturn]] void throw_failure() const {
     std::string trail;
@@ -257,6 +324,20 @@ class RouteSolver {
     out.route = std::move(route);
     out.routes_failed = trail_;
     return out;
+  }
+
+  // Whether the end element's own mean axial force is below the step-4 band
+  // -min(tensile_strain_tolerance EA, 1e-3 peak tension); mean gets it. The element's own,
+  // not the three-element mean of step 4: an end window has only two elements, and an end
+  // element under-resolving its boundary layer dips alone (-2.8 kN beside +7 kN neighbours on
+  // the lazy wave clamped at its anchor, docs/theory_hermite_cable.md).
+  bool compressed_at(const HermiteCableStatics& solved, int element, double& mean) const {
+    const std::vector<double>& force = solved.element_mean_axial_force;
+    const double peak = std::max(0.0, *std::max_element(force.begin(), force.end()));
+    const double band = std::min(settings_.tensile_strain_tolerance * line_.elements()[element].params.axial_stiffness,
+                                 kPeakTensionFraction * peak);
+    mean = force[static_cast<std::size_t>(element)];
+    return mean < -band;
   }
 
   // sqrt(EI/T) at an end, with T from the catenary seed's stretch there.
@@ -350,6 +431,7 @@ HermiteCableStatics solve_hermite_cable_statics(const line::HermiteLine& line, c
   }
   if (!solved) solver.throw_failure();
   HermiteCableStatics out = std::move(*solved);
+  if (settings.adaptive_mesh) out = solver.adaptive_refine(std::move(out));
   if (settings.reject_compression) out = solver.split_compression(std::move(out));
   if (messages) {
     for (const std::string& note : out.notes) messages->warning(note);

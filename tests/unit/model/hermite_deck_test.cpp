@@ -304,9 +304,7 @@ TEST(HermiteDeck, UnbuiltFiniteEiFeaturesAreRefusedByName) {
             std::string::npos);
   // Seabed friction runs (tests/unit/model/hermite_friction_deck_test.cpp); in a current it is refused.
   EXPECT_EQ(refusal(variant("friction", {{"none      frictionMu", "0.5 frictionMu"}})), "(accepted)");
-  EXPECT_NE(refusal(variant("adaptive", {{"False     adaptive_mesh", "True adaptive_mesh"}}))
-                .find("OPTION adaptive_mesh True (finite-EI mesh refinement) is not supported yet"),
-            std::string::npos);
+  EXPECT_EQ(refusal(variant("adaptive", {{"False     adaptive_mesh", "True adaptive_mesh"}})), "(accepted)");
   const std::string end_connections =
       "--------------------- END CONNECTIONS ---------------------------------------\n"
       "LineID  End  Stiffness  EzX     EzY  EzZ\n"

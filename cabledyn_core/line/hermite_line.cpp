@@ -60,8 +60,13 @@ void validate_order(const std::string& line_name, const char* option, int order)
 }  // namespace
 
 HermiteLine::HermiteLine(std::string name, const std::vector<HermiteSection>& sections,
-                         const env::Environment& environment, HermiteQuadrature quadrature)
-    : name_(std::move(name)), environment_(environment), sections_(sections), quadrature_(quadrature) {
+                         const env::Environment& environment, HermiteQuadrature quadrature,
+                         HermiteAttachmentSet attachments)
+    : name_(std::move(name)),
+      environment_(environment),
+      sections_(sections),
+      quadrature_(quadrature),
+      attachment_set_(std::move(attachments)) {
   env::validate(environment_);
   if (sections.empty()) throw InputError(name_, "sections", "the line has no section");
   validate_order(name_, "axial_quadrature_order", quadrature.axial);
@@ -99,6 +104,14 @@ HermiteLine::HermiteLine(std::string name, const std::vector<HermiteSection>& se
   contact_k_.assign(node_count(), 0.0);
   contact_c_.assign(node_count(), 0.0);
   for (const HermiteElementData& element : elements_) element_mass_.push_back(hermite_element_mass(element.params));
+  if (!attachment_set_.attachments.empty()) {
+    attachments_ = HermiteAttachmentLoads(name_, attachment_set_, node_arc_length_, environment_);
+    attachments_.add_masses(element_mass_);
+    std::vector<double> lengths(elements_.size());
+    for (std::size_t e = 0; e < elements_.size(); ++e) lengths[e] = elements_[e].params.unstretched_length;
+    const std::vector<double> smeared = attachments_.smeared_weight(lengths);
+    for (std::size_t e = 0; e < elements_.size(); ++e) elements_[e].submerged_weight += smeared[e];
+  }
   if (environment_.has_seabed()) {
     for (int i = 0; i < node_count(); ++i) {
       const bool left = i > 0, right = i < element_count();
@@ -184,6 +197,7 @@ void HermiteLine::evaluate_static(const Eigen::VectorXd& q, const HermiteStaticO
       if (tangent) dof_map.add_position_block(*tangent, -contact.d_force_dq, i);
     }
   }
+  attachments_.add_static(q, attachment_context(options), residual);
   dof_map.add_springs(q, 1.0, residual, tangent);
   if (options.nodal_loads) residual -= *options.nodal_loads;
 }
@@ -240,8 +254,13 @@ void HermiteLine::evaluate_dynamic(const Eigen::VectorXd& q, const Eigen::Vector
       }
     }
   }
+  attachments_.add_dynamic(q, v, attachment_context(options), force, tangent, dof_map, weights);
   dof_map.add_springs(q, weights.stiffness, force, tangent);
   if (options.nodal_loads) force -= *options.nodal_loads;
+}
+
+AttachmentLoadContext HermiteLine::attachment_context(const HermiteStaticOptions& options) const {
+  return {options.load_factor, options.buoyancy_recovery, options.fluid, options.time};
 }
 
 void HermiteLine::step_masses(const Eigen::VectorXd& q, const HermiteStaticOptions& options,
@@ -305,6 +324,7 @@ double HermiteLine::static_energy(const Eigen::VectorXd& q, const HermiteStaticO
       energy += load::surface_contact_energy(options.load_factor * contact_k_[i],
                                              environment_.floor_at(x.x(), x.y()), x);
     }
+  energy += attachments_.static_energy(q, attachment_context(options));
   if (options.nodal_loads) energy -= options.nodal_loads->dot(q);
   if (dof_map) energy += dof_map->spring_energy(q);
   return energy;

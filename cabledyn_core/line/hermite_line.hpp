@@ -20,6 +20,7 @@
 
 #include "cabledyn_core/env/environment.hpp"
 #include "cabledyn_core/env/fluid_field.hpp"
+#include "cabledyn_core/line/hermite_attachments.hpp"
 #include "cabledyn_core/line/hermite_dof_map.hpp"
 #include "cabledyn_core/line/hermite_element.hpp"
 #include "cabledyn_core/line/hermite_hydro.hpp"
@@ -81,10 +82,13 @@ struct HermiteStaticOptions {
 
 class HermiteLine {
  public:
-  /// Meshes the sections. Throws InputError naming the line, the section and the value if a
-  /// length, segment count, stiffness or quadrature order is out of range.
+  /// Meshes the sections and puts each attachment on its nearest node (line/hermite_attachments:
+  /// its mass folded into the element masses, the smeared part of its weight into the elements'
+  /// submerged_weight). Throws InputError naming the line, the section (or attachment) and the
+  /// value if a length, segment count, stiffness, quadrature order or attachment is out of range.
   HermiteLine(std::string name, const std::vector<HermiteSection>& sections,
-              const env::Environment& environment, HermiteQuadrature quadrature = {});
+              const env::Environment& environment, HermiteQuadrature quadrature = {},
+              HermiteAttachmentSet attachments = {});
 
   const std::string& name() const noexcept { return name_; }
   int node_count() const noexcept { return static_cast<int>(elements_.size()) + 1; }
@@ -98,6 +102,9 @@ class HermiteLine {
   double unstretched_length() const noexcept { return total_length_; }
   /// Unstretched arc length of each node from End A.
   const std::vector<double>& node_arc_length() const noexcept { return node_arc_length_; }
+  /// The attachments as given (a remeshed line is built from them) and as resolved to nodes.
+  const HermiteAttachmentSet& attachment_set() const noexcept { return attachment_set_; }
+  const HermiteAttachmentLoads& attachments() const noexcept { return attachments_; }
 
   /// The 12 DOFs of element e gathered from a line vector.
   Vec12 element_dofs(const Eigen::VectorXd& x, int e) const { return x.segment<12>(6 * e); }
@@ -193,8 +200,12 @@ class HermiteLine {
   std::array<double, 3> surface_at(const Vec12& qe, int e, const HermiteStaticOptions& options) const;
   WaterlineRecovery waterline(const Vec12& qe, int e, const std::array<double, 3>& surface) const;
 
+  AttachmentLoadContext attachment_context(const HermiteStaticOptions& options) const;
+
   std::vector<Mat12> element_mass_;
   double total_length_{0.0};
+  HermiteAttachmentSet attachment_set_;
+  HermiteAttachmentLoads attachments_;
 };
 
 }  // namespace cabledyn::line

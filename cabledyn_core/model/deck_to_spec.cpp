@@ -300,7 +300,8 @@ std::vector<deck::Diagnostic> unsupported_features(const deck::Deck& deck) {
   refuse_unbuilt_free_body_lines(deck, out);
   // TURBINES run standalone (add_turbines); the coupled faces refuse them by name
   // (capi::refuse_host_owned_features: FAST.Farm coupling is a later issue).
-  if (!deck.attachments.empty()) out.push_back(unsupported(first_line(deck.attachments), "ATTACHMENTS", kLaterBending));
+  // ATTACHMENTS run on the finite-EI lines (model/hermite_lines.cpp; validation refuses them
+  // on EI = 0 lines and on lines without a Fixed End B).
   // END CONNECTIONS: pinned, rotational-spring and Rigid ends run (model/hermite_lines.cpp);
   // the torsion columns do not (no torsion model).
   for (const deck::EndConnection& row : deck.end_connections) {
@@ -460,6 +461,11 @@ ModelSpec deck_to_spec(const deck::Deck& deck, std::vector<MotionSample> motion)
         }
         end.stiffness = connection.bending.stiffness;
         end.direction = vec(connection.direction);
+      }
+      for (const deck::Attachment& a : deck.attachments) {
+        if (a.line_id != cable.id) continue;
+        for (int k = 0; k < a.count; ++k)
+          cable.attachments.push_back({a.first + k * a.pitch, a.mass, a.volume, a.cda, a.ca, a.cdax});
       }
       spec.hermite_lines.push_back(std::move(cable));
       continue;

@@ -111,7 +111,8 @@ void Model::build_hermite_lines() {
                          "Free/Connect end is not supported yet",
                          std::to_string(spec_.points[end].id));
     runtime->line = std::make_unique<line::HermiteLine>(name, cable.sections, spec_.environment,
-                                                        spec_.hermite.quadrature);
+                                                        spec_.hermite.quadrature,
+                                                        line::HermiteAttachmentSet{cable.attachments, 1.0});
     // The connections with their directions at t = 0 in global axes (a turning end passes its
     // directions at every step).
     runtime->scheme = scheme;
@@ -210,6 +211,12 @@ void Model::solve_hermite_statics() {
       messages_->info(name + ": finite-EI static equilibrium from the " + result.seed + " seed (" +
                       std::to_string(result.stages) + " continuation stages, " + std::to_string(result.iterations) +
                       " iterations, residual " + format_value(result.residual_norm) + ")");
+    const line::HermiteAttachmentLoads& attachments = runtime.line->attachments();
+    if (messages_ && !attachments.empty())
+      messages_->info(name + ": " + std::to_string(runtime.spec.attachments.size()) + " attachments on " +
+                      std::to_string(attachments.nodes().size()) +
+                      " nodes; largest distance between an attachment and its node " +
+                      format_value(attachments.largest_offset()) + " m");
   }
 }
 

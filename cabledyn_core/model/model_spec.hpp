@@ -86,6 +86,9 @@ struct HermiteLineSpec {
   /// END CONNECTIONS: kind, stiffness and d0, in the frame of the object holding the end (a
   /// vessel or body point: its body axes; otherwise global axes). Omitted ends are pinned.
   line::HermiteEndConnections connections;
+  /// ATTACHMENTS, one entry per attachment (a series expanded), arcs from End A
+  /// (line/hermite_attachments: each acts at its nearest node).
+  std::vector<line::HermiteAttachment> attachments;
   bool write_positions{false};  ///< Outputs flag p
   bool write_tensions{false};   ///< Outputs flag t
   int deck_line{0};

@@ -336,10 +336,19 @@ class RouteSolver {
 
 }  // namespace
 
-HermiteCableStatics solve_hermite_cable_statics(const line::HermiteLine& line, const Vector3d& r_a,
-                                                const Vector3d& r_b, const HermiteCableStaticsSettings& settings,
-                                                MessageSink* messages) {
-  RouteSolver solver(line, r_a, r_b, settings);
+namespace {
+
+// The line on `sections` with its attachments' weights applied at fraction `point_fraction` at
+// their nodes (the rest smeared over the elements there).
+std::unique_ptr<line::HermiteLine> with_point_fraction(const line::HermiteLine& like,
+                                                       const std::vector<line::HermiteSection>& sections,
+                                                       double point_fraction) {
+  line::HermiteAttachmentSet set = like.attachment_set();
+  set.point_fraction = point_fraction;
+  return std::make_unique<line::HermiteLine>(like.name(), sections, like.environment(), like.quadrature(), set);
+}
+
+std::optional<HermiteCableStatics> run_routes(RouteSolver& solver, const HermiteCableStaticsSettings& settings) {
   std::optional<HermiteCableStatics> solved;
   if (settings.route == HermiteStaticsRoute::kSequenced) {
     solved = solver.sequenced();
@@ -348,6 +357,85 @@ HermiteCableStatics solve_hermite_cable_statics(const line::HermiteLine& line, c
     solved = solver.continuation_routes();
     if (!solved) solved = solver.fallbacks();
   }
+  return solved;
+}
+
+// Attachments: the equilibrium with every net weight smeared over the elements at its node,
+// then the weights carried to the nodes by continuation in the point fraction (steps of 1/2,
+// halved on a failure down to 1/64), each stage a polish from the last; the audit on the
+// discrete loads. The state lives on the smeared solve's mesh (a refined one carries the same
+// attachments).
+std::optional<HermiteCableStatics> solve_with_attachments(const line::HermiteLine& line, const Vector3d& r_a,
+                                                          const Vector3d& r_b,
+                                                          const HermiteCableStaticsSettings& settings) {
+  const std::unique_ptr<line::HermiteLine> smeared = with_point_fraction(line, line.sections(), 0.0);
+  RouteSolver smeared_solver(*smeared, r_a, r_b, settings);
+  std::optional<HermiteCableStatics> solved = run_routes(smeared_solver, settings);
+  if (!solved) {
+    // The smeared problem's failure is the one to report.
+    try {
+      smeared_solver.throw_failure();
+    } catch (const Error& error) {
+      const std::string reason = "with the attachment weights smeared over their elements, " + error.reason();
+      if (error.kind() == ErrorKind::kAdmissibility)
+        throw AdmissibilityError(error.object(), error.quantity(), reason, error.value());
+      throw ConvergenceError(error.object(), error.quantity(), reason, error.value());
+    }
+  }
+  std::unique_ptr<line::HermiteLine> mesh =
+      solved->mesh ? with_point_fraction(line, solved->mesh->sections(), 1.0) : nullptr;
+  const line::HermiteLine& target = mesh ? *mesh : line;
+  double fraction = 0.0, step = 0.5;
+  int iterations = solved->iterations, stages = solved->stages;
+  detail::RouteAttempt current;
+  Eigen::VectorXd state = solved->q;
+  while (fraction < 1.0) {
+    const double next_fraction = std::min(1.0, fraction + step);
+    const bool last = next_fraction >= 1.0;
+    const std::unique_ptr<line::HermiteLine> stage =
+        last ? nullptr : with_point_fraction(line, target.sections(), next_fraction);
+    detail::RouteStart start;
+    start.state = &state;
+    start.audit = last;
+    detail::RouteAttempt next = detail::run_route(last ? target : *stage, r_a, r_b, settings, start);
+    iterations += next.iterations;
+    if (next.solution) {
+      stages += next.solution->stages;
+      state = next.solution->q;
+      fraction = next_fraction;
+      current = std::move(next);
+      continue;
+    }
+    step *= 0.5;
+    if (step < 1.0 / 64.0) {
+      const std::string reason = "carrying the attachment weights from their smeared start to their nodes stalled "
+                                 "at point fraction " + format_value(fraction) + ": " + next.reason;
+      if (next.failure == detail::RouteFailure::kUnstable || next.failure == detail::RouteFailure::kFold ||
+          next.failure == detail::RouteFailure::kSelfContact)
+        throw AdmissibilityError(line.name(), "static equilibrium", reason);
+      throw ConvergenceError(line.name(), "static equilibrium", reason);
+    }
+  }
+  HermiteCableStatics out = std::move(*current.solution);
+  out.mesh = std::move(mesh);
+  out.route = solved->route + ", the attachment weights then carried from smeared to their nodes";
+  out.routes_failed = solved->routes_failed;
+  out.notes.insert(out.notes.begin(), solved->notes.begin(), solved->notes.end());
+  out.seed = solved->seed + ", attachments smeared";
+  out.iterations = iterations;
+  out.stages = stages;
+  return out;
+}
+
+}  // namespace
+
+HermiteCableStatics solve_hermite_cable_statics(const line::HermiteLine& line, const Vector3d& r_a,
+                                                const Vector3d& r_b, const HermiteCableStaticsSettings& settings,
+                                                MessageSink* messages) {
+  RouteSolver solver(line, r_a, r_b, settings);
+  const bool smeared_start = !line.attachments().empty() && line.attachments().point_fraction() > 0.0;
+  std::optional<HermiteCableStatics> solved =
+      smeared_start ? solve_with_attachments(line, r_a, r_b, settings) : run_routes(solver, settings);
   if (!solved) solver.throw_failure();
   HermiteCableStatics out = std::move(*solved);
   if (settings.reject_compression) out = solver.split_compression(std::move(out));

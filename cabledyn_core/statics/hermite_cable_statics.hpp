@@ -19,6 +19,9 @@
 // springs are part of the energy at full value in every stage, a Rigid tangent is on its ray
 // from the seed on), still water with the buoyancy lost above z = 0 recovered
 // (line/hermite_waterline) (docs/theory_hermite_cable.md lists what remains).
+// ATTACHMENTS (line/hermite_attachments): the routes solve the line with every attachment's
+// net weight smeared over the elements at its node, then a continuation in the point fraction
+// carries the weights to their nodes, the audit run on the discrete loads.
 #pragma once
 
 #include <memory>

@@ -113,7 +113,8 @@ std::vector<line::HermiteSection> coarsened_sections(const std::vector<line::Her
 
 std::unique_ptr<line::HermiteLine> line_on(const line::HermiteLine& like,
                                            const std::vector<line::HermiteSection>& sections) {
-  return std::make_unique<line::HermiteLine>(like.name(), sections, like.environment(), like.quadrature());
+  return std::make_unique<line::HermiteLine>(like.name(), sections, like.environment(), like.quadrature(),
+                                             like.attachment_set());
 }
 
 Eigen::VectorXd prolong_state(const line::HermiteLine& from, const Eigen::VectorXd& q_from,

@@ -1,5 +1,6 @@
 // Step 1 of the Hermite statics: the exact EI = 0 seed from the multi-segment extensible
-// catenary (spec "Static equilibrium / Hermite path", step 1).
+// catenary (spec "Static equilibrium / Hermite path", step 1), its segments the runs of equal
+// weight per length (sections, and the smeared attachment weights of the statics' first stage).
 #include "cabledyn_core/statics/hermite_cable_statics.hpp"
 
 #include <algorithm>
@@ -21,6 +22,17 @@ bool end_b_on_seabed(const line::HermiteLine& line, const Vector3d& r_b) {
   return r_b.z() <= floor + 1e-6 * std::max(1.0, std::abs(floor));
 }
 
+// The last element of the run starting at e: the elements of one section with one weight per
+// length (a section carrying smeared attachment weights is several runs).
+int last_of_run(const line::HermiteLine& line, int e) {
+  const auto& elements = line.elements();
+  int last = e;
+  while (last + 1 < line.element_count() && elements[last + 1].section == elements[e].section &&
+         elements[last + 1].submerged_weight == elements[e].submerged_weight)
+    ++last;
+  return last;
+}
+
 // Re-solves of the seed with the sections split at the still waterline.
 constexpr int kSeedWaterlinePasses = 8;
 
@@ -40,8 +52,7 @@ std::vector<math::CatenarySegment> split_at_waterline(const line::HermiteLine& l
   };
   int e = 0;
   while (e < line.element_count()) {
-    int last = e;  // the section's last element
-    while (last + 1 < line.element_count() && elements[last + 1].section == elements[e].section) ++last;
+    const int last = last_of_run(line, e);
     double start = arc[e];
     for (int k = e; k <= last; ++k) {
       const double z0 = height(arc[k]), z1 = height(arc[k + 1]);
@@ -73,11 +84,13 @@ Eigen::VectorXd hermite_catenary_seed(const line::HermiteLine& line, const Vecto
   const auto& elements = line.elements();
   math::CatenaryProblem problem;
   problem.name = line.name();
-  for (std::size_t e = 0; e < elements.size(); ++e) {
-    const line::HermiteElementData& element = elements[e];
-    if (e == 0 || element.section != elements[e - 1].section)
-      problem.segments.push_back({0.0, element.params.axial_stiffness, element.submerged_weight});
-    problem.segments.back().length += element.params.unstretched_length;
+  // One catenary segment per run of equal weight per length (a section boundary, or where a
+  // smeared attachment weight starts or ends).
+  for (int e = 0; e < line.element_count();) {
+    const int last = last_of_run(line, e);
+    problem.segments.push_back({0.0, elements[e].params.axial_stiffness, elements[e].submerged_weight});
+    for (int k = e; k <= last; ++k) problem.segments.back().length += elements[k].params.unstretched_length;
+    e = last + 1;
   }
   // The chord's vertical plane, in the anchor frame: x from End B toward End A, z up.
   Vector3d horizontal(r_a.x() - r_b.x(), r_a.y() - r_b.y(), 0.0);

@@ -213,6 +213,10 @@ double HermiteLineStepper::force_scale(const HermiteLineState& committed, const 
     stiffest = std::max(stiffest, element.params.axial_stiffness / element.params.unstretched_length);
     reference = std::max(reference, element.params.unstretched_length);
   }
+  // An attachment's weight or buoyancy is a load of its node like an element's weight: without
+  // it, a heavy clump passing its equilibrium would leave only the cable's small loads as the
+  // scale, below the round-off of the clump's inertia.
+  scale = std::max(scale, line_.attachments().largest_nodal_weight());
   for (int i = 0; i < line_.dof_count(); ++i) {
     if (map_[i] < 0 || (i % 6) >= 3) continue;
     scale = std::max({scale, std::abs(inertia[i]), std::abs(committed.force[i])});

@@ -84,6 +84,12 @@ double HermiteAttachmentLoads::total_net_weight() const noexcept {
   return total;
 }
 
+double HermiteAttachmentLoads::largest_nodal_weight() const noexcept {
+  double largest = 0.0;
+  for (const NodeAttachment& n : nodes_) largest = std::max(largest, std::max(n.mass, n.displaced_mass) * gravity_);
+  return largest;
+}
+
 std::vector<double> HermiteAttachmentLoads::smeared_weight(const std::vector<double>& element_length) const {
   const int elements = static_cast<int>(element_length.size());
   std::vector<double> out(elements, 0.0);

@@ -85,6 +85,8 @@ class HermiteAttachmentLoads {
   double point_fraction() const noexcept { return point_fraction_; }
   /// Net weight of all attachments, (M - rho V) g summed (N, + down).
   double total_net_weight() const noexcept;
+  /// The largest of any node's dry weight M g and buoyancy rho V g (N): a force scale.
+  double largest_nodal_weight() const noexcept;
 
   /// The smeared part (1 - point_fraction) of each net weight per unit unstretched length of
   /// each element (N/m, + down), spread over the elements at its node by their lengths.

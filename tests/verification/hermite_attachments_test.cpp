@@ -7,7 +7,6 @@
 // Hermite path"; docs/theory_hermite_cable.md "Attachments".
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <numbers>
 #include <vector>
 
@@ -207,13 +206,15 @@ TEST(HermiteAttachments, DiscreteModulesApproachTheSmearedSectionAsTheyGetDenser
     RecordProperty("pitch_" + std::to_string(pitches[k]) + "_shape_m", std::to_string(shape[k]));
     RecordProperty("pitch_" + std::to_string(pitches[k]) + "_fairlead_N", std::to_string(tension[k]));
   }
-  // The same cable: at a 5 m pitch the shapes agree within 0.25 m (of a 170 m cable) and the
-  // fairlead tensions within 0.5 % (of 9.32 kN); halving the pitch shrinks both.
-  EXPECT_LT(shape[0], 0.25);
-  EXPECT_LT(tension[0], 0.005 * reference.end_a_force.norm());
-  EXPECT_LT(shape[1], 0.6 * shape[0]);
-  EXPECT_LT(shape[2], 0.6 * shape[1]);
-  EXPECT_LT(tension[2], tension[0]);
+  // The same cable: at a 5 m pitch the shapes agree within 0.1 m (of a 170 m cable; measured
+  // 0.052 m) and the fairlead tensions within 0.1 % of 9.32 kN (measured 3.6 N). The gap is
+  // second order in the pitch (measured ratios 3.9 and 4.0 per halving): each module's point
+  // load differs from its smeared pitch by a load whose first moment vanishes.
+  EXPECT_LT(shape[0], 0.1);
+  EXPECT_LT(tension[0], 0.001 * reference.end_a_force.norm());
+  EXPECT_NEAR(std::log2(shape[0] / shape[1]), 2.0, 0.2);
+  EXPECT_NEAR(std::log2(shape[1] / shape[2]), 2.0, 0.2);
+  EXPECT_NEAR(std::log2(tension[0] / tension[2]), 4.0, 0.4);
 }
 
 // ---- Dynamics -----------------------------------------------------------------------------
@@ -235,7 +236,7 @@ struct OscillatingClump {
 
 line::HermiteLine clump_line(const OscillatingClump& c, double cdax = 0.0) {
   line::HermiteAttachmentSet set;
-  set.attachments.push_back({0.5 * c.length, c.mass, c.volume, std::getenv("DBG_CDA") ? 0.0 : 0.5, c.ca, cdax});
+  set.attachments.push_back({0.5 * c.length, c.mass, c.volume, 0.5, c.ca, cdax});
   return line::HermiteLine("line 1", {vertical_section(c.length, c.segments, c.axial_stiffness, c.mass_per_length)},
                            open_water(), {}, set);
 }
@@ -251,7 +252,7 @@ struct Oscillation {
 };
 
 Oscillation oscillate(const OscillatingClump& c, double rho_inf) {
-  const line::HermiteLine line = std::getenv("DBG_BARE") ? line::HermiteLine("line 1", {vertical_section(c.length, c.segments, c.axial_stiffness, std::atof(std::getenv("DBG_BARE")))}, open_water()) : clump_line(c);
+  const line::HermiteLine line = clump_line(c);
   const Vector3d top(0.0, 0.0, -5.0), bottom = top - Vector3d(0.0, 0.0, 1.02 * c.length);
   const env::StillWater still;
   dynamics::HermiteStepperSettings settings;
@@ -282,7 +283,7 @@ Oscillation oscillate(const OscillatingClump& c, double rho_inf) {
   double previous_v = state.v[6 * mid + 2];
   for (int n = 0; n < 1000; ++n) {
     const dynamics::HermiteAdvanceReport report = stepper.advance(state, n * dt, dt, ends, ends);
-    EXPECT_TRUE(report.converged) << "step " << n << " residual " << report.residual_norm << " substeps " << report.substeps << " it " << report.iterations << " zmid " << state.q[6 * mid + 2] << " v " << state.v[6 * mid + 2];
+    EXPECT_TRUE(report.converged) << "step " << n << ", residual " << report.residual_norm;
     if (!report.converged) return out;
     const double v = state.v[6 * mid + 2];
     if (previous_v > 0.0 && v <= 0.0) crossings.push_back((n + previous_v / (previous_v - v)) * dt);

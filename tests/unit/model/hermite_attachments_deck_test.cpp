@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -36,7 +37,7 @@ chain     0.100  20.0          1.0e8    0.0  0.0      1.2   0.1   1.0   0.0
 --------------------- POINTS ------------------------------------------------
 ID  Type     X       Y    Z
 (-) (-)      (m)     (m)  (m)
-1   Coupled  5.0     0.0  -14.0
+1   Fixed    5.0     0.0  -14.0
 2   Fixed    125.0   0.0  -80.0
 --------------------- LINES -------------------------------------------------
 ID  NodeA  NodeB  Outputs
@@ -78,16 +79,21 @@ TEST(HermiteAttachmentsDeck, TheSeriesReachesTheCableAndTheNoteNamesTheNodes) {
   MessageSink messages;
   Model model(spec, &messages);
   model.solve_statics();
-  bool noted = false;
+  // The note: the nodes and the largest attachment-to-node distance (every module on a node
+  // here, to the round-off of the summed element lengths).
+  const std::string note = "line 1: 10 attachments on 10 nodes; largest distance between an attachment and its node ";
+  double distance = -1.0;
   for (const auto& message : messages.messages())
-    noted = noted || message.text.find("10 attachments on 10 nodes; largest distance between an attachment and "
-                                       "its node 0 m") != std::string::npos;
-  EXPECT_TRUE(noted);
+    if (message.text.rfind(note, 0) == 0) distance = std::stod(message.text.substr(note.size()));
+  EXPECT_GE(distance, 0.0);
+  EXPECT_LT(distance, 1e-9);
   EXPECT_EQ(model.hermite_lines()[0].line->attachments().nodes().size(), 10u);
 }
 
 TEST(HermiteAttachmentsDeck, ARunInWavesRestoredFromACheckpointContinuesBitIdentically) {
-  const ModelSpec spec = deck_to_spec(deck::parse_deck(modules_deck(kModules), "modules.dat"));
+  ModelSpec spec = deck_to_spec(deck::parse_deck(modules_deck(kModules), "modules.dat"));
+  // As the C ABI's checkpointed route runs: every step on its own factor (docs/capi.md).
+  spec.hermite.reuse_factor_across_steps = false;
   Model model(spec);
   model.solve_statics();
   model.start_dynamics();

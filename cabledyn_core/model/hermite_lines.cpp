@@ -112,7 +112,8 @@ void Model::build_hermite_lines() {
                          "Free/Connect end is not supported yet",
                          std::to_string(spec_.points[end].id));
     runtime->line = std::make_unique<line::HermiteLine>(name, cable.sections, spec_.environment,
-                                                        spec_.hermite.quadrature);
+                                                        spec_.hermite.quadrature,
+                                                        line::HermiteAttachmentSet{cable.attachments, 1.0});
     // The friction springs start at rest on the still-water statics; in a current they would
     // need the statics' capped springs from the laid shape (not built for finite-EI lines).
     if (runtime->line->has_friction() && spec_.current)
@@ -221,6 +222,12 @@ void Model::solve_hermite_statics() {
       messages_->info(name + ": finite-EI static equilibrium from the " + result.seed + " seed (" +
                       std::to_string(result.stages) + " continuation stages, " + std::to_string(result.iterations) +
                       " iterations, residual " + format_value(result.residual_norm) + ")");
+    const line::HermiteAttachmentLoads& attachments = runtime.line->attachments();
+    if (messages_ && !attachments.empty())
+      messages_->info(name + ": " + std::to_string(runtime.spec.attachments.size()) + " attachments on " +
+                      std::to_string(attachments.nodes().size()) +
+                      " nodes; largest distance between an attachment and its node " +
+                      format_value(attachments.largest_offset()) + " m");
   }
 }
 

@@ -118,46 +118,37 @@ int Model::free_body_substeps(double dt) const {
     stiffness(2, 2) = body.params.c33;
     stiffness(3, 3) = body.params.c44;
     stiffness(4, 4) = body.params.c55;
+    // An attached line end at `here`, its other end at `there`: the directional spring of its
+    // chord, k_a = 1 / compliance along it and T / L across it.
+    const auto add_line_spring = [&](int here, int there, double compliance, double tension) {
+      const Eigen::Vector3d x = point_results_[here].motion.position;
+      const Eigen::Vector3d chord = point_results_[there].motion.position - x;
+      const double length = chord.norm();
+      if (!(length > 0.0)) return;
+      const Eigen::Vector3d t = chord / length;
+      const Eigen::Matrix3d k = (1.0 / compliance) * t * t.transpose() +
+                                (tension / length) * (Eigen::Matrix3d::Identity() - t * t.transpose());
+      const Eigen::Matrix<double, 3, 6> map = point_map(x - m.position);
+      stiffness += map.transpose() * k * map;
+    };
     for (std::size_t l = 0; l < lines_.size(); ++l) {
       const LineRuntime& runtime = *lines_[l];
-      for (const bool end_b : {false, true}) {
-        const int here = end_b ? runtime.point_b : runtime.point_a;
-        if (body_of_point_[here] != body.body) continue;
-        const int there = end_b ? runtime.point_a : runtime.point_b;
-        const Eigen::Vector3d x = point_results_[here].motion.position;
-        const Eigen::Vector3d chord = point_results_[there].motion.position - x;
-        const double length = chord.norm();
-        if (!(length > 0.0)) continue;
-        const Eigen::Vector3d t = chord / length;
-        double compliance = 0.0;
-        for (const line::LineSection& section : runtime.spec.sections)
-          compliance += section.length / section.type.axial_stiffness;
-        const double tension = line_results_[l].end_force.segment<3>(end_b ? 3 : 0).norm();
-        const Eigen::Matrix3d k = (1.0 / compliance) * t * t.transpose() +
-                                  (tension / length) * (Eigen::Matrix3d::Identity() - t * t.transpose());
-        const Eigen::Matrix<double, 3, 6> map = point_map(x - m.position);
-        stiffness += map.transpose() * k * map;
-      }
+      double compliance = 0.0;
+      for (const line::LineSection& section : runtime.spec.sections)
+        compliance += section.length / section.type.axial_stiffness;
+      for (const bool end_b : {false, true})
+        if (body_of_point_[end_b ? runtime.point_b : runtime.point_a] == body.body)
+          add_line_spring(end_b ? runtime.point_b : runtime.point_a, end_b ? runtime.point_a : runtime.point_b,
+                          compliance, line_results_[l].end_force.segment<3>(end_b ? 3 : 0).norm());
     }
-    for (std::size_t k = 0; k < hermite_.size(); ++k) {  // a pinned cable: the same directional spring
-      const HermiteRuntime& cable = *hermite_[k];
-      for (const bool end_b : {false, true}) {
-        const int here = end_b ? cable.point_b : cable.point_a;
-        if (body_of_point_[here] != body.body) continue;
-        const Eigen::Vector3d x = point_results_[here].motion.position;
-        const Eigen::Vector3d chord = point_results_[end_b ? cable.point_a : cable.point_b].motion.position - x;
-        const double length = chord.norm();
-        if (!(length > 0.0)) continue;
-        const Eigen::Vector3d t = chord / length;
-        double compliance = 0.0;
-        for (const line::HermiteSection& section : cable.spec.sections)
-          compliance += section.length / section.type.axial_stiffness;
-        const double tension = cable.end_force.segment<3>(end_b ? 3 : 0).norm();
-        const Eigen::Matrix3d k_end = (1.0 / compliance) * t * t.transpose() +
-                                      (tension / length) * (Eigen::Matrix3d::Identity() - t * t.transpose());
-        const Eigen::Matrix<double, 3, 6> map = point_map(x - m.position);
-        stiffness += map.transpose() * k_end * map;
-      }
+    for (const auto& cable : hermite_) {  // a pinned cable: the same directional spring
+      double compliance = 0.0;
+      for (const line::HermiteSection& section : cable->spec.sections)
+        compliance += section.length / section.type.axial_stiffness;
+      for (const bool end_b : {false, true})
+        if (body_of_point_[end_b ? cable->point_b : cable->point_a] == body.body)
+          add_line_spring(end_b ? cable->point_b : cable->point_a, end_b ? cable->point_a : cable->point_b,
+                          compliance, cable->end_force.segment<3>(end_b ? 3 : 0).norm());
     }
     const object::BodyLoads loads = object::evaluate_body_loads(body.params, spec_.environment, pose_of(m), {});
     Matrix6 mass = object::body_mass_matrix(body.params, m.rotation);

@@ -21,6 +21,7 @@
 #include "cabledyn_core/model/deck_to_spec.hpp"
 #include "cabledyn_core/model/model.hpp"
 #include "cabledyn_core/model/model_outputs.hpp"
+#include "support/motion_samples.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace cabledyn::model {
@@ -30,19 +31,7 @@ std::filesystem::path shared_deck(const char* name) {
   return std::filesystem::path(CABLEDYN_SHARED_DIR) / "cabledyn_decks/examples" / name;
 }
 
-std::vector<MotionSample> motion_of(const deck::Deck& deck) {
-  std::vector<MotionSample> samples;
-  for (const deck::MotionRow& row : deck::read_motion_file(deck)) {
-    MotionSample sample;
-    sample.time = row.time;
-    sample.point = row.point;
-    sample.motion.position = {row.values[0], row.values[1], row.values[2]};
-    sample.motion.velocity = {row.values[3], row.values[4], row.values[5]};
-    sample.motion.acceleration = {row.values[6], row.values[7], row.values[8]};
-    samples.push_back(sample);
-  }
-  return samples;
-}
+std::vector<MotionSample> motion_of(const deck::Deck& deck) { return test::motion_samples(deck); }
 
 // The deck's OUTPUTS channels, checked against the model as the driver checks them.
 std::vector<io::ChannelSpec> channels_of(const deck::Deck& deck, const Model& model) {
